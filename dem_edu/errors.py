@@ -1,0 +1,110 @@
+"""Errors and input checks shared by every module (one implementation, DESIGN.md "Errors").
+
+A user mistake raises ``ValueError`` naming the parameter, its value and what is allowed.
+Numerical trouble has its own types:
+
+* :class:`UnstableTimeStepError` -- a setting beyond a method's finite stability limit, refused
+  before any work is done (it names the stability number, the limit and the largest stable Δt);
+* :class:`SimulationDiverged` -- a run that produced NaN/inf, reported with the step where it
+  was caught.
+
+>>> require_positive("dt", 0.01)
+0.01
+>>> require_positive("dt", -1)
+Traceback (most recent call last):
+...
+ValueError: dt = -1 is not allowed: it must be a finite number > 0
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from numbers import Integral, Real
+
+__all__ = [
+    "SimulationDiverged",
+    "UnstableTimeStepError",
+    "require_choice",
+    "require_finite",
+    "require_int",
+    "require_positive",
+    "require_range",
+]
+
+
+class UnstableTimeStepError(ValueError):
+    """A time step beyond the method's stability limit was refused.
+
+    Attributes: ``name`` of the stability number (e.g. ``"alpha"``, ``"omega0*dt"``),
+    its ``value``, the ``limit`` it may not exceed, and ``dt_max`` the largest stable Δt [s].
+    """
+
+    def __init__(self, name: str, value: float, limit: float, dt_max: float, method: str = ""):
+        self.name, self.value, self.limit, self.dt_max, self.method = (
+            name, float(value), float(limit), float(dt_max), method)
+        where = f" for {method}" if method else ""
+        super().__init__(
+            f"unstable time step{where}: {name} = {value:.6g} exceeds the stability limit "
+            f"{limit:.6g}; the largest stable dt is {dt_max:.6g} s "
+            f"(pass allow_unstable=True to run it anyway)")
+
+
+class SimulationDiverged(RuntimeError):
+    """A run produced a non-finite value; ``step`` is the first step where it was seen."""
+
+    def __init__(self, message: str, step: int | None = None, index: int | None = None):
+        self.step, self.index = step, index
+        super().__init__(message)
+
+
+def _is_real(value) -> bool:
+    return isinstance(value, Real) and not isinstance(value, bool)
+
+
+def require_finite(name: str, value) -> float:
+    """Return ``value`` as a float, or raise ``ValueError`` if it is not a finite real number."""
+    if not _is_real(value) or not math.isfinite(float(value)):
+        raise ValueError(f"{name} = {value!r} is not allowed: it must be a finite number")
+    return float(value)
+
+
+def require_positive(name: str, value) -> float:
+    """Return ``value`` as a float, or raise ``ValueError`` unless it is finite and > 0."""
+    if not _is_real(value) or not math.isfinite(float(value)) or float(value) <= 0:
+        raise ValueError(f"{name} = {value!r} is not allowed: it must be a finite number > 0")
+    return float(value)
+
+
+def require_range(name: str, value, low: float, high: float, *, low_open: bool = False,
+                  high_open: bool = False) -> float:
+    """Return ``value`` as a float if it lies in the interval, else raise ``ValueError``.
+
+    >>> require_range("e", 1.5, 0, 1, low_open=True)
+    Traceback (most recent call last):
+    ...
+    ValueError: e = 1.5 is not allowed: it must lie in (0, 1]
+    """
+    x = require_finite(name, value)
+    ok_low = x > low if low_open else x >= low
+    ok_high = x < high if high_open else x <= high
+    if not (ok_low and ok_high):
+        interval = f"{'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
+        raise ValueError(f"{name} = {value!r} is not allowed: it must lie in {interval}")
+    return x
+
+
+def require_int(name: str, value, minimum: int = 1) -> int:
+    """Return ``value`` as an int, or raise ``ValueError`` unless it is an integer >= minimum."""
+    if not isinstance(value, Integral) or isinstance(value, bool) or value < minimum:
+        raise ValueError(f"{name} = {value!r} is not allowed: it must be an integer >= {minimum}")
+    return int(value)
+
+
+def require_choice(name: str, value, choices: Iterable[str]) -> str:
+    """Return ``value`` if it is one of ``choices``, else raise ``ValueError`` listing them."""
+    choices = list(choices)
+    if value not in choices:
+        raise ValueError(
+            f"{name} = {value!r} is not allowed: choose one of {', '.join(map(repr, choices))}")
+    return value
