@@ -1,0 +1,403 @@
+"""Time integrators for second-order systems x'' = a(x, v, t), one signature, one result type.
+
+Every method here is a finite-difference scheme for Newton's second law (DESIGN.md principle 2):
+
+* ``forward_euler`` -- the seed's pendulum scheme, its eqs. (5)-(7): both updates use the old
+  state, x_{n+1} = x_n + v_n Δt, v_{n+1} = v_n + a_n Δt.  First order.
+* ``semi_implicit_euler`` (symplectic Euler) -- v_{n+1} = v_n + a_n Δt, then
+  x_{n+1} = x_n + v_{n+1} Δt.  First order, symplectic.
+* ``leapfrog`` -- the seed's central difference, its eqs. (1)-(2), with v at half steps:
+  v^{t+Δt/2} = v^{t-Δt/2} + a^t Δt, x^{t+Δt} = x^t + v^{t+Δt/2} Δt.  Second order, symplectic.
+* ``velocity_verlet`` -- x_{n+1} = x_n + v_n Δt + a_n Δt²/2, v_{n+1} = v_n + (a_n + a_{n+1}) Δt/2.
+  The same positions as leapfrog, with velocities at whole steps.  Second order, symplectic.
+* ``rk4`` -- classical fourth-order Runge-Kutta on the first-order system (x, v)' = (v, a).
+
+Which the DEM engine uses, and why
+----------------------------------
+The particle engine steps with the methods that evaluate the forces **once per step**:
+semi-implicit Euler, leapfrog and velocity Verlet (its default).  A contact's tangential spring,
+its plastic history and its liquid bridge are *state* that the force evaluation itself updates;
+they must advance exactly once per time step.  RK4 evaluates the forces four times per step at
+trial states that are then thrown away, which would advance that history four times (or force
+every contact law to be written as a pure function of a trial state).  RK4 is here for the
+lessons' accuracy comparisons, where it shows what a higher order buys and what it costs.
+Forward Euler is here because it is the seed's scheme and because it fails instructively.
+
+Stability limits (``STABILITY_LIMITS``), on the test equation x'' = -ω0² x
+-----------------------------------------------------------------------------
+One step maps the state (x, v) linearly, (x, v)_{n+1} = G (x, v)_n; the method is stable when
+the spectral radius ρ(G) <= 1.  With h = ω0Δt:
+
+* forward Euler: eigenvalues 1 ± ih, ρ = sqrt(1 + h²) > 1 at *every* Δt: unstable, limit 0.
+  It is never refused; its growth per step is reported.  (For the linear oscillator the energy
+  grows by exactly 1 + h² per step.)
+* semi-implicit Euler, leapfrog, velocity Verlet: det G = 1 and tr G = 2 - h², so both
+  eigenvalues lie on the unit circle while |2 - h²| <= 2, i.e. h <= 2: limit ω0Δt = 2.
+  This is DEM's critical time step Δt_crit = 2/ω0 = 2 sqrt(m/k).
+* RK4: G has eigenvalues R(±ih) with R(z) = 1 + z + z²/2 + z³/6 + z⁴/24, and
+  |R(ih)|² = 1 - h⁶/72 + h⁸/576 <= 1 iff h <= 2√2: limit ω0Δt = 2√2.
+
+:func:`amplification_matrix` builds G *from the step functions themselves* (one step applied to
+the basis states), so the reported ``growth_per_step`` and the limits above are checked against
+the very code that steps.
+
+>>> import numpy as np
+>>> traj = integrate(lambda x, v, t: -x, 1.0, 0.0, 0.01, 100, omega0=1.0)
+>>> traj.x.shape, traj.stability_number, traj.stability_limit
+((101,), 0.01, 2.0)
+>>> bool(abs(traj.x[-1] - np.cos(1.0)) < 1e-5)
+True
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from dem_edu.errors import (
+    SimulationDiverged,
+    UnstableTimeStepError,
+    require_choice,
+    require_finite,
+    require_int,
+    require_positive,
+)
+
+__all__ = [
+    "METHODS",
+    "STABILITY_LIMITS",
+    "EVALS_PER_STEP",
+    "FORCES_ONCE_PER_STEP",
+    "Trajectory",
+    "forward_euler_step",
+    "semi_implicit_euler_step",
+    "leapfrog_step",
+    "velocity_verlet_step",
+    "rk4_step",
+    "integrate",
+    "amplification_matrix",
+    "spectral_radius",
+    "stability_limit",
+    "oscillator_energy",
+]
+
+METHODS = ("forward_euler", "semi_implicit_euler", "leapfrog", "velocity_verlet", "rk4")
+
+#: Largest stable ω0Δt on x'' = -ω0² x (0.0: unstable at every Δt).  Derived in the module
+#: docstring; checked against :func:`spectral_radius` in the tests.
+STABILITY_LIMITS: dict[str, float] = {
+    "forward_euler": 0.0,
+    "semi_implicit_euler": 2.0,
+    "leapfrog": 2.0,
+    "velocity_verlet": 2.0,
+    "rk4": 2.0 * math.sqrt(2.0),
+}
+
+#: Evaluations of a(x, v, t) per step (plus one at the initial state).
+EVALS_PER_STEP: dict[str, int] = {
+    "forward_euler": 1, "semi_implicit_euler": 1, "leapfrog": 1, "velocity_verlet": 1, "rk4": 4,
+}
+
+#: The methods the DEM engine may step with: forces (and contact history) once per step.
+FORCES_ONCE_PER_STEP = ("semi_implicit_euler", "leapfrog", "velocity_verlet")
+
+Acceleration = Callable[[np.ndarray, np.ndarray, float], np.ndarray]
+
+# How often (in steps) the cheap finite check runs.
+_CHECK_EVERY = 16
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """The result of :func:`integrate`: the sampled motion and its stability numbers.
+
+    Attributes
+    ----------
+    t : (n_steps+1,) [s] times t0 + n Δt.
+    x : (n_steps+1, *shape) positions at ``t`` [units of x].
+    v : (n_steps+1, *shape) velocities at ``t`` [units of x / s]; for leapfrog the whole-step
+        velocity v_n = v_{n-1/2} + a_n Δt/2 (the staggered state is ``v_half``).
+    a : (n_steps+1, *shape) the acceleration the method used at each stored state [x / s²]:
+        a(x_n, v_n, t_n) for the Euler methods and RK4; for leapfrog and velocity Verlet a
+        velocity-dependent a is evaluated at the second-order velocity predictor (see the step
+        functions), which equals v_n when a does not depend on v.
+    method : the method's name (one of ``METHODS``).
+    dt : the time step Δt [s].
+    n_evals : evaluations of a(x, v, t) made (1 + n_steps for the once-per-step methods,
+        1 + 4 n_steps for RK4).
+    stability_number : ω0Δt [-] when ``omega0`` was given, else ``None``.
+    stability_limit : the method's limit on ω0Δt (0.0 = unstable at every Δt).
+    growth_per_step : spectral radius of the one-step amplification matrix on x'' = -ω0² x at
+        ω0Δt (when ``omega0`` was given, else ``None``); > 1 means the solution grows.
+    v_half : leapfrog only: (n_steps, *shape) velocities at t_n + Δt/2; ``None`` otherwise.
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    method: str
+    dt: float
+    n_evals: int
+    stability_number: float | None
+    stability_limit: float
+    growth_per_step: float | None
+    v_half: np.ndarray | None = None
+
+
+# --------------------------------------------------------------------------------------------
+# One-step functions.  Each takes the state at t_n, the acceleration a_n the method needs there,
+# the acceleration function and Δt, and returns the state at t_{n+1} and the acceleration there,
+# so that a driver (``integrate`` or the DEM engine) evaluates forces once per step.
+# --------------------------------------------------------------------------------------------
+
+def forward_euler_step(x: np.ndarray, v: np.ndarray, a_n: np.ndarray, a: Acceleration,
+                       t: float, dt: float):
+    """x_{n+1} = x_n + v_n Δt,  v_{n+1} = v_n + a_n Δt  (seed eqs. (5)-(7), forward difference).
+
+    ``a_n`` = a(x_n, v_n, t_n) [x/s²]; x [x], v [x/s], any shape; t, Δt [s].
+    Returns ``(x_{n+1}, v_{n+1}, a(x_{n+1}, v_{n+1}, t_n + Δt))`` (seed eq. (7): α^t from θ^t).
+    """
+    x_new = x + v * dt
+    v_new = v + a_n * dt
+    return x_new, v_new, a(x_new, v_new, t + dt)
+
+
+def semi_implicit_euler_step(x: np.ndarray, v: np.ndarray, a_n: np.ndarray, a: Acceleration,
+                             t: float, dt: float):
+    """v_{n+1} = v_n + a_n Δt,  x_{n+1} = x_n + v_{n+1} Δt  (symplectic Euler).
+
+    ``a_n`` = a(x_n, v_n, t_n) [x/s²]; x [x], v [x/s], any shape; t, Δt [s].
+    Returns ``(x_{n+1}, v_{n+1}, a(x_{n+1}, v_{n+1}, t_n + Δt))``.
+    """
+    v_new = v + a_n * dt
+    x_new = x + v_new * dt
+    return x_new, v_new, a(x_new, v_new, t + dt)
+
+
+def leapfrog_step(x: np.ndarray, v_half: np.ndarray, a_n: np.ndarray, a: Acceleration,
+                  t: float, dt: float):
+    """v^{t+Δt/2} = v^{t-Δt/2} + a^t Δt,  x^{t+Δt} = x^t + v^{t+Δt/2} Δt  (seed eqs. (1)-(2)).
+
+    The central difference with velocities at half steps: ``v_half`` is v_{n-1/2} [x/s],
+    ``x`` is x_n [x], ``a_n`` = a at t_n [x/s²]; any shape; t = t_n, Δt [s].
+    Returns ``(x_{n+1}, v_{n+1/2}, a_{n+1})``.  A velocity-dependent a is evaluated at the
+    second-order estimate v_{n+1} ≈ v_{n+1/2} + a_n Δt/2 of the whole-step velocity.
+    """
+    v_half_new = v_half + a_n * dt
+    x_new = x + v_half_new * dt
+    return x_new, v_half_new, a(x_new, v_half_new + 0.5 * dt * a_n, t + dt)
+
+
+def velocity_verlet_step(x: np.ndarray, v: np.ndarray, a_n: np.ndarray, a: Acceleration,
+                         t: float, dt: float):
+    """x_{n+1} = x_n + v_n Δt + a_n Δt²/2,  v_{n+1} = v_n + (a_n + a_{n+1}) Δt/2  (Verlet 1967).
+
+    ``a_n`` is the acceleration at t_n [x/s²]; x [x], v [x/s], any shape; t = t_n, Δt [s].
+    a_{n+1} = a(x_{n+1}, v_n + a_n Δt, t_n + Δt): a velocity-dependent a (damping) is evaluated
+    at the Euler predictor of v_{n+1}, which keeps the method second order with one evaluation
+    per step.  Returns ``(x_{n+1}, v_{n+1}, a_{n+1})``.
+    """
+    x_new = x + dt * (v + 0.5 * dt * a_n)
+    a_new = a(x_new, v + dt * a_n, t + dt)
+    v_new = v + 0.5 * dt * (a_n + a_new)
+    return x_new, v_new, a_new
+
+
+def rk4_step(x: np.ndarray, v: np.ndarray, a_n: np.ndarray, a: Acceleration,
+             t: float, dt: float):
+    """Classical RK4 on (x, v)' = (v, a(x, v, t)): y_{n+1} = y_n + Δt (k1 + 2k2 + 2k3 + k4)/6.
+
+    ``a_n`` = a(x_n, v_n, t_n) is k1's velocity slope [x/s²]; x [x], v [x/s], any shape;
+    t, Δt [s].  Three more evaluations inside the step and one at the new state (reused as the
+    next step's k1): four per step.  Returns ``(x_{n+1}, v_{n+1}, a(x_{n+1}, v_{n+1}, t+Δt))``.
+    """
+    h2 = 0.5 * dt
+    x2, v2 = x + h2 * v, v + h2 * a_n
+    a2 = a(x2, v2, t + h2)
+    x3, v3 = x + h2 * v2, v + h2 * a2
+    a3 = a(x3, v3, t + h2)
+    x4, v4 = x + dt * v3, v + dt * a3
+    a4 = a(x4, v4, t + dt)
+    x_new = x + dt / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4)
+    v_new = v + dt / 6.0 * (a_n + 2.0 * a2 + 2.0 * a3 + a4)
+    return x_new, v_new, a(x_new, v_new, t + dt)
+
+
+_STEPS = {
+    "forward_euler": forward_euler_step,
+    "semi_implicit_euler": semi_implicit_euler_step,
+    "leapfrog": leapfrog_step,
+    "velocity_verlet": velocity_verlet_step,
+    "rk4": rk4_step,
+}
+
+
+# --------------------------------------------------------------------------------------------
+# Stability: the amplification matrix built from the step functions
+# --------------------------------------------------------------------------------------------
+
+def stability_limit(method: str) -> float:
+    """The largest stable ω0Δt of ``method`` on x'' = -ω0² x (0.0: unstable at every Δt) [-]."""
+    return STABILITY_LIMITS[require_choice("method", method, METHODS)]
+
+
+def amplification_matrix(method: str, omega0_dt: float) -> np.ndarray:
+    """G with (x, v/ω0)_{n+1} = G (x, v/ω0)_n for one step of ``method`` on x'' = -ω0² x.
+
+    Built numerically by applying the method's own step function once to the two basis states
+    (ω0 = 1, Δt = ``omega0_dt``), both at once as a state of shape (2,).  For leapfrog the
+    state is the staggered (x_n, v_{n-1/2}).  Returns a (2, 2) array [-].
+
+    >>> np.round(amplification_matrix("forward_euler", 0.5), 12)
+    array([[ 1. ,  0.5],
+           [-0.5,  1. ]])
+    """
+    method = require_choice("method", method, METHODS)
+    h = require_finite("omega0_dt", omega0_dt)
+    if h < 0:
+        raise ValueError(f"omega0_dt = {omega0_dt!r} is not allowed: it must be >= 0")
+
+    def accel(x, v, t):
+        return -x
+
+    x = np.array([1.0, 0.0])
+    v = np.array([0.0, 1.0])
+    x_new, v_new, _ = _STEPS[method](x, v, accel(x, v, 0.0), accel, 0.0, h)
+    return np.array([x_new, v_new])
+
+
+def spectral_radius(method: str, omega0_dt: float) -> float:
+    """ρ(G) = max |λ(G)|, the growth per step of ``method`` on x'' = -ω0² x at ω0Δt [-].
+
+    G from :func:`amplification_matrix` (the step function itself).  ρ <= 1 stable, ρ > 1 the
+    solution grows by ρ per step.
+
+    >>> round(spectral_radius("forward_euler", 0.1), 12) == round(math.sqrt(1.01), 12)
+    True
+    >>> round(spectral_radius("leapfrog", 1.9), 9)
+    1.0
+    """
+    return float(np.max(np.abs(np.linalg.eigvals(amplification_matrix(method, omega0_dt)))))
+
+
+def oscillator_energy(x, v, omega0: float) -> np.ndarray:
+    """E = v²/2 + ω0² x²/2, energy per unit mass of x'' = -ω0² x [J/kg = m²/s²].
+
+    ``x`` [m], ``v`` [m/s], same shape; ``omega0`` [rad/s].  Returns an array of that shape.
+    """
+    omega0 = require_positive("omega0", omega0)
+    x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=float)
+    return 0.5 * v**2 + 0.5 * omega0**2 * x**2
+
+
+# --------------------------------------------------------------------------------------------
+# The driver
+# --------------------------------------------------------------------------------------------
+
+def _as_state(name: str, value) -> np.ndarray:
+    try:
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} = {value!r} is not allowed: it must be a real number or an "
+                         "array of real numbers") from None
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} = {value!r} is not allowed: every entry must be finite")
+    return arr
+
+
+def _check_finite(arrays, start: int, stop: int, method: str):
+    """Raise SimulationDiverged naming the first step in [start, stop) with a non-finite value."""
+    for arr in arrays:
+        block = arr[start:stop].reshape(stop - start, -1)
+        bad = ~np.isfinite(block)
+        if bad.any():
+            rows = np.flatnonzero(bad.any(axis=1))
+            step = start + int(rows[0])
+            index = int(np.flatnonzero(bad[rows[0]])[0])
+            raise SimulationDiverged(
+                f"{method} diverged: a non-finite value appeared at step {step} "
+                f"(flat state index {index}); reduce dt or check the acceleration", step, index)
+
+
+def integrate(a: Acceleration, x0, v0, dt: float, n_steps: int, method: str = "velocity_verlet",
+              *, t0: float = 0.0, omega0: float | None = None,
+              allow_unstable: bool = False) -> Trajectory:
+    """Integrate x'' = a(x, v, t) from x(t0) = x0, v(t0) = v0 for ``n_steps`` steps of Δt.
+
+    The schemes are the finite differences in the module docstring (``forward_euler`` is the
+    seed's eqs. (5)-(7), ``leapfrog`` its eqs. (1)-(2)).
+
+    Parameters
+    ----------
+    a : a(x, v, t) -> acceleration [x/s²], same shape as x; called with arrays, vectorised.
+    x0, v0 : initial position [x] and velocity [x/s], scalars or arrays of one common shape.
+    dt : time step Δt [s] > 0.  n_steps : number of steps >= 1.
+    method : one of ``METHODS``.
+    t0 : initial time [s].
+    omega0 : the highest angular frequency of the problem [rad/s] (e.g. sqrt(k/m), sqrt(g/L)).
+        When given, the stability number ω0Δt and the growth per step are reported, and a Δt
+        beyond the method's finite limit raises :class:`UnstableTimeStepError` (naming ω0Δt, the
+        limit and the largest stable Δt = limit/ω0) unless ``allow_unstable=True``.  Forward
+        Euler (unstable at every Δt) is never refused.
+    allow_unstable : run a Δt beyond the limit anyway (for the lessons' "break it" cells).
+
+    Returns a :class:`Trajectory` (arrays of shape (n_steps+1, *shape)).  Raises
+    :class:`SimulationDiverged` with the step when a non-finite value appears (checked every
+    few steps and at the end).
+    """
+    method = require_choice("method", method, METHODS)
+    if not callable(a):
+        raise ValueError(f"a = {a!r} is not allowed: it must be a function a(x, v, t)")
+    dt = require_positive("dt", dt)
+    n_steps = require_int("n_steps", n_steps, minimum=1)
+    t0 = require_finite("t0", t0)
+    x = _as_state("x0", x0)
+    v = _as_state("v0", v0)
+    if x.shape != v.shape:
+        raise ValueError(f"v0 has shape {v.shape} but x0 has shape {x.shape}: they must match")
+
+    limit = STABILITY_LIMITS[method]
+    number = growth = None
+    if omega0 is not None:
+        omega0 = require_positive("omega0", omega0)
+        number = omega0 * dt
+        growth = spectral_radius(method, number)
+        if limit > 0.0 and number > limit and not allow_unstable:
+            raise UnstableTimeStepError("omega0*dt", number, limit, limit / omega0, method)
+
+    a_n = np.asarray(a(x, v, t0), dtype=float)
+    if a_n.shape != x.shape:
+        raise ValueError(f"a(x0, v0, t0) returned shape {a_n.shape}; it must return the shape "
+                         f"of x0, {x.shape}")
+
+    shape = (n_steps + 1, *x.shape)
+    xs, vs, accs = np.empty(shape), np.empty(shape), np.empty(shape)
+    t = t0 + dt * np.arange(n_steps + 1)
+    xs[0], vs[0], accs[0] = x, v, a_n
+    _check_finite((accs,), 0, 1, method)
+    step = _STEPS[method]
+    v_half = None
+    if method == "leapfrog":
+        v_half = np.empty((n_steps, *x.shape))
+        v = v - 0.5 * dt * a_n  # v_{-1/2}, so that v_{1/2} = v0 + a0 Δt/2
+    checked = 1
+    with np.errstate(over="ignore", invalid="ignore"):  # overflow is caught as divergence below
+        for n in range(n_steps):
+            x, v, a_n = step(x, v, a_n, a, float(t[n]), dt)
+            xs[n + 1], accs[n + 1] = x, a_n
+            if v_half is not None:
+                v_half[n] = v
+                vs[n + 1] = v + 0.5 * dt * a_n  # v_{n+1} = v_{n+1/2} + a_{n+1} Δt/2
+            else:
+                vs[n + 1] = v
+            if (n + 1) % _CHECK_EVERY == 0 or n + 1 == n_steps:
+                _check_finite((xs, vs, accs), checked, n + 2, method)
+                checked = n + 2
+
+    return Trajectory(t=t, x=xs, v=vs, a=accs, method=method, dt=dt,
+                      n_evals=1 + EVALS_PER_STEP[method] * n_steps, stability_number=number,
+                      stability_limit=limit, growth_per_step=growth, v_half=v_half)
