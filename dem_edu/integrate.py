@@ -311,16 +311,15 @@ def _as_state(name: str, value) -> np.ndarray:
 
 def _check_finite(arrays, start: int, stop: int, method: str):
     """Raise SimulationDiverged naming the first step in [start, stop) with a non-finite value."""
+    bad = np.zeros((stop - start, arrays[0][0].size), dtype=bool)
     for arr in arrays:
-        block = arr[start:stop].reshape(stop - start, -1)
-        bad = ~np.isfinite(block)
-        if bad.any():
-            rows = np.flatnonzero(bad.any(axis=1))
-            step = start + int(rows[0])
-            index = int(np.flatnonzero(bad[rows[0]])[0])
-            raise SimulationDiverged(
-                f"{method} diverged: a non-finite value appeared at step {step} "
-                f"(flat state index {index}); reduce dt or check the acceleration", step, index)
+        bad |= ~np.isfinite(arr[start:stop].reshape(stop - start, -1))
+    if bad.any():
+        row = int(np.flatnonzero(bad.any(axis=1))[0])
+        step, index = start + row, int(np.flatnonzero(bad[row])[0])
+        raise SimulationDiverged(
+            f"{method} diverged: a non-finite value appeared at step {step} "
+            f"(flat state index {index}); reduce dt or check the acceleration", step, index)
 
 
 def integrate(a: Acceleration, x0, v0, dt: float, n_steps: int, method: str = "velocity_verlet",
