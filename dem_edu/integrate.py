@@ -82,6 +82,10 @@ __all__ = [
     "spectral_radius",
     "stability_limit",
     "oscillator_energy",
+    "EnergyHistory",
+    "energy_history",
+    "StabilityCurves",
+    "stability_curves",
 ]
 
 METHODS = ("forward_euler", "semi_implicit_euler", "leapfrog", "velocity_verlet", "rk4")
@@ -400,3 +404,80 @@ def integrate(a: Acceleration, x0, v0, dt: float, n_steps: int, method: str = "v
     return Trajectory(t=t, x=xs, v=vs, a=accs, method=method, dt=dt,
                       n_evals=1 + EVALS_PER_STEP[method] * n_steps, stability_number=number,
                       stability_limit=limit, growth_per_step=growth, v_half=v_half)
+
+
+# --------------------------------------------------------------------------------------------
+# Data for the figures and the lesson (drawn in dem_edu.figures.integrators)
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class EnergyHistory:
+    """Energy per unit mass E = v²/2 + ω0² x²/2 of x'' = -ω0² x for several methods.
+
+    ``t`` (n_steps+1,) [s]; ``energy`` (n_methods, n_steps+1) [m²/s²], one row per entry of
+    ``methods``; ``omega0`` [rad/s], ``dt`` [s], ``stability_number`` ω0Δt [-] and
+    ``growth_per_step`` (n_methods,) the spectral radius of each method at ω0Δt [-].
+    """
+
+    t: np.ndarray
+    energy: np.ndarray
+    methods: tuple[str, ...]
+    omega0: float
+    dt: float
+    stability_number: float
+    growth_per_step: np.ndarray
+
+
+def energy_history(omega0: float = 1.0, dt: float = 0.1, n_steps: int = 628,
+                   methods: tuple[str, ...] = METHODS, *, x0: float = 1.0,
+                   v0: float = 0.0) -> EnergyHistory:
+    """E_n = v_n²/2 + ω0² x_n²/2 along each method's run on x'' = -ω0² x from (x0, v0).
+
+    ``omega0`` [rad/s], ``dt`` [s], ``n_steps`` >= 1, ``x0`` [m], ``v0`` [m/s].  Forward
+    Euler's E grows by exactly 1 + (ω0Δt)² per step; RK4's decays by |R(iω0Δt)|²; the
+    symplectic methods' stays within O(Δt) (semi-implicit Euler) or O(Δt²) of E_0.
+    Every method must be stable at this Δt (a Δt beyond a finite limit is refused).
+    """
+    omega0 = require_positive("omega0", omega0)
+    methods = tuple(require_choice("method", m, METHODS) for m in methods)
+    if not methods:
+        raise ValueError("methods = () is not allowed: name at least one of " + ", ".join(METHODS))
+    rows, growth, t = [], [], None
+    for m in methods:
+        traj = integrate(lambda x, v, t: -(omega0**2) * x, x0, v0, dt, n_steps, m,
+                         omega0=omega0)
+        rows.append(oscillator_energy(traj.x, traj.v, omega0))
+        growth.append(traj.growth_per_step)
+        t = traj.t
+    return EnergyHistory(t=t, energy=np.array(rows), methods=methods, omega0=omega0,
+                         dt=float(dt), stability_number=omega0 * float(dt),
+                         growth_per_step=np.array(growth))
+
+
+@dataclass(frozen=True)
+class StabilityCurves:
+    """Growth per step ρ(G) against ω0Δt for several methods (from the step functions).
+
+    ``omega0_dt`` (m,) [-]; ``growth`` (n_methods, m) [-], one row per entry of ``methods``;
+    ``limits`` (n_methods,) each method's limit on ω0Δt (0.0 = unstable at every Δt).
+    """
+
+    omega0_dt: np.ndarray
+    growth: np.ndarray
+    methods: tuple[str, ...]
+    limits: np.ndarray
+
+
+def stability_curves(omega0_dt, methods: tuple[str, ...] = METHODS) -> StabilityCurves:
+    """ρ(G(ω0Δt)) = max |λ| of each method's one-step matrix on x'' = -ω0² x.
+
+    ``omega0_dt``: (m,) values >= 0 [-].  Uses :func:`spectral_radius` (the step functions).
+    """
+    h = np.atleast_1d(np.asarray(omega0_dt, dtype=float))
+    if h.ndim != 1 or not np.all(np.isfinite(h)) or np.any(h < 0):
+        raise ValueError(f"omega0_dt = {omega0_dt!r} is not allowed: it must be a 1-D array of "
+                         "finite numbers >= 0")
+    methods = tuple(require_choice("method", m, METHODS) for m in methods)
+    growth = np.array([[spectral_radius(m, float(hk)) for hk in h] for m in methods])
+    return StabilityCurves(omega0_dt=h, growth=growth, methods=methods,
+                           limits=np.array([STABILITY_LIMITS[m] for m in methods]))
