@@ -207,23 +207,34 @@ def difference_points(x, scheme: str) -> np.ndarray:
 def _evaluate(f: Callable, x, h: float, stencil: Stencil) -> np.ndarray | float:
     if not callable(f):
         raise ValueError(f"f = {f!r} is not allowed: it must be a callable f(x)")
-    h = require_positive("h", h)
+    if np.ndim(h) == 0:
+        h = require_positive("h", h)
+    else:
+        h = _as_samples(h)
+        if not np.all(np.isfinite(h) & (h > 0)):
+            raise ValueError(f"h = {h!r} is not allowed: every step must be a finite number > 0")
     xa = _as_samples(np.atleast_1d(x))
     if not np.all(np.isfinite(xa)):
         raise ValueError(f"x = {x!r} is not allowed: it must hold finite numbers")
+    try:
+        xa, ha = np.broadcast_arrays(xa, h)
+    except ValueError:
+        raise ValueError(f"x of shape {np.shape(x)} and h of shape {np.shape(h)} are not "
+                         "allowed together: they must broadcast") from None
     total = np.zeros(xa.shape)
     for o, w in zip(stencil.offsets, stencil.weights, strict=True):   # loop over stencil points
-        total = total + float(w) * np.asarray(f(xa + o * h), dtype=float)
-    total = total / h ** stencil.order
-    return float(total[0]) if np.ndim(x) == 0 else total
+        total = total + float(w) * np.asarray(f(xa + o * ha), dtype=float)
+    total = total / ha ** stencil.order
+    return float(total[0]) if np.ndim(x) == 0 and np.ndim(h) == 0 else total
 
 
 def derivative(f: Callable, x, h: float, scheme: str = "central") -> np.ndarray | float:
     r"""First derivative of a callable, :math:`u'(x) \approx h^{-1}\sum_j w_j f(x + o_j h)`.
 
-    ``f`` a vectorised function of x; ``x`` [unit of x] scalar or any shape; ``h`` the step;
-    ``scheme`` one of ``"forward"``, ``"backward"``, ``"central"``. Returns the shape of ``x``
-    (a float for scalar x).
+    ``f`` a vectorised function of x; ``x`` [unit of x] scalar or any shape; ``h`` the step
+    [unit of x], scalar or an array broadcasting with ``x`` (a convergence study passes many
+    h at once); ``scheme`` one of ``"forward"``, ``"backward"``, ``"central"``. Returns the
+    broadcast shape of ``x`` and ``h`` (a float when both are scalars).
 
     >>> round(derivative(lambda x: x**2, 1.0, 0.5, "forward"), 12)   # 2x + h
     2.5
@@ -236,7 +247,8 @@ def derivative(f: Callable, x, h: float, scheme: str = "central") -> np.ndarray 
 def second_derivative(f: Callable, x, h: float) -> np.ndarray | float:
     r"""Second derivative of a callable, :math:`u''(x)\approx (f(x+h)-2f(x)+f(x-h))/h^2`.
 
-    ``f`` a vectorised function of x; ``x`` scalar or any shape; returns the shape of ``x``.
+    ``f`` a vectorised function of x; ``x`` scalar or any shape, ``h`` scalar or an array
+    broadcasting with ``x``; returns their broadcast shape (a float when both are scalars).
 
     >>> round(second_derivative(lambda x: x**3, 2.0, 0.1), 10)      # exact: 6x = 12
     12.0
