@@ -64,6 +64,7 @@ __all__ = [
     "initial_profile",
     "largest_stable_dt",
     "max_error",
+    "mode_amplitudes",
     "seed_table",
     "six_cases",
     "work_precision",
@@ -298,6 +299,22 @@ def _check_finite(T: np.ndarray, start: int, stop: int) -> None:
             f"FTCS diverged: T is not finite at step {step} (grid point index {int(col)}); "
             f"alpha > {ALPHA_MAX} grows the highest grid mode every step", step=step,
             index=int(col))
+
+
+def mode_amplitudes(result: HeatResult) -> np.ndarray:
+    r"""Discrete sine-mode amplitudes :math:`c_m^n = \frac{2}{k_x}\sum_{k} (T_k^n - T_s(x_k))
+    \sin(m\pi k/k_x)`, m = 1..kx-1, of a run (:math:`T_s` the steady line between the ends).
+
+    FTCS maps each mode exactly: :math:`c_m^{n+1} = G_m c_m^n`,
+    :math:`G_m = 1 - 4\alpha\sin^2(m\pi/(2k_x))` (von Neumann on the finite grid).
+    ``result`` a :class:`HeatResult` -> c [°C] shape (nt+1, kx-1), column m-1 for mode m.
+    """
+    kx = result.x.size - 1
+    k = np.arange(kx + 1)
+    steady = result.T[:, :1] + (result.T[:, -1:] - result.T[:, :1]) * k / kx
+    m = np.arange(1, kx)
+    basis = np.sin(np.outer(k, m) * math.pi / kx)                     # (kx+1, kx-1)
+    return (2.0 / kx) * (result.T - steady) @ basis
 
 
 def seed_table(dt: float = SEED.dt, dx: float = SEED.dx, levels: int = 7,

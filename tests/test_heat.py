@@ -294,3 +294,15 @@ def test_dx_one_third_is_accepted_despite_rounding():
 def test_bad_levels():
     with pytest.raises(ValueError, match="levels"):
         heat.seed_table(levels=0)
+
+
+def test_each_grid_mode_is_multiplied_by_its_von_neumann_factor():
+    """c_m^{n+1} = G_m c_m^n with G_m = 1 - 4 alpha sin^2(m pi / 20) on the seed's grid."""
+    for a in (0.05, 0.49, 0.6):
+        r = heat.ftcs(dt=dt_for(a), nt=10, allow_unstable=True)
+        c = heat.mode_amplitudes(r)
+        m = np.arange(1, 10)
+        G = 1 - 4 * a * np.sin(m * np.pi / 20) ** 2
+        np.testing.assert_allclose(c[1:], c[:-1] * G, rtol=1e-9, atol=1e-9)
+    # the spike's modes at t = 0 by hand: (2/10) * 80 * sin(m pi / 2) -> 16, 0, -16, 0, ...
+    np.testing.assert_allclose(c[0], 16 * np.sin(m * np.pi / 2), atol=1e-12)
