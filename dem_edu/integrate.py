@@ -52,6 +52,7 @@ True
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -86,6 +87,8 @@ __all__ = [
     "energy_history",
     "StabilityCurves",
     "stability_curves",
+    "OscillatorCost",
+    "oscillator_error_vs_cost",
 ]
 
 METHODS = ("forward_euler", "semi_implicit_euler", "leapfrog", "velocity_verlet", "rk4")
@@ -481,3 +484,61 @@ def stability_curves(omega0_dt, methods: tuple[str, ...] = METHODS) -> Stability
     growth = np.array([[spectral_radius(m, float(hk)) for hk in h] for m in methods])
     return StabilityCurves(omega0_dt=h, growth=growth, methods=methods,
                            limits=np.array([STABILITY_LIMITS[m] for m in methods]))
+
+
+@dataclass(frozen=True)
+class OscillatorCost:
+    """Error against cost on x'' = -ω0² x over one period, for several methods and Δt.
+
+    ``methods`` (k,); ``n_per_period`` (j,) steps per period; ``error`` (k, j) [m] =
+    max_n |x_n - cos(ω0 t_n)| over one period (x0 = 1 m, v0 = 0); ``n_evals`` (k, j)
+    evaluations of a; ``wall_time`` (k, j) [s] median over repeats; ``order`` (k,) the
+    least-squares slope of log(error) against log(Δt).
+    """
+
+    methods: tuple[str, ...]
+    omega0: float
+    n_per_period: np.ndarray
+    error: np.ndarray
+    n_evals: np.ndarray
+    wall_time: np.ndarray
+    order: np.ndarray
+
+
+def oscillator_error_vs_cost(methods: tuple[str, ...] = METHODS,
+                             n_per_period=(8, 16, 32, 64, 128, 256), *, omega0: float = 1.0,
+                             repeats: int = 3) -> OscillatorCost:
+    """e(Δt) = max_n |x_n - cos(ω0 t_n)| over one period T = 2π/ω0, with Δt = T/n, and its cost.
+
+    A work-precision study on the test equation (the pendulum's own study is in
+    :mod:`dem_edu.pendulum`).  ``n_per_period``: each >= 4 so ω0Δt <= π/2 < 2 (inside every
+    finite limit); ``omega0`` [rad/s]; ``repeats`` >= 1 timings per point.
+    """
+    methods = tuple(require_choice("method", m, METHODS) for m in methods)
+    omega0 = require_positive("omega0", omega0)
+    counts = np.array([require_int("n_per_period", n, minimum=4) for n in n_per_period])
+    if counts.size < 2:
+        raise ValueError(f"n_per_period = {n_per_period!r} is not allowed: give at least two "
+                         "step counts")
+    repeats = require_int("repeats", repeats, minimum=1)
+    period = 2.0 * math.pi / omega0
+
+    def accel(x, v, t):
+        return -(omega0**2) * x
+
+    shape = (len(methods), counts.size)
+    error, evals, wall = np.empty(shape), np.empty(shape, dtype=int), np.empty(shape)
+    for i, m in enumerate(methods):
+        for j, n in enumerate(counts):
+            times = []
+            for _ in range(repeats):
+                start = time.perf_counter()
+                traj = integrate(accel, 1.0, 0.0, period / int(n), int(n), m, omega0=omega0)
+                times.append(time.perf_counter() - start)
+            error[i, j] = np.max(np.abs(traj.x - np.cos(omega0 * traj.t)))
+            evals[i, j] = traj.n_evals
+            wall[i, j] = float(np.median(times))
+    log_dt = np.log(period / counts)
+    order = np.array([np.polyfit(log_dt, np.log(row), 1)[0] for row in error])
+    return OscillatorCost(methods=methods, omega0=omega0, n_per_period=counts, error=error,
+                          n_evals=evals, wall_time=wall, order=order)

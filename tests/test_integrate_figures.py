@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from dem_edu.figures.integrators import LABELS, plot_energy, plot_stability
-from dem_edu.integrate import METHODS, energy_history, stability_curves
+from dem_edu.figures.integrators import LABELS, plot_energy, plot_error_vs_cost, plot_stability
+from dem_edu.integrate import METHODS, energy_history, oscillator_error_vs_cost, stability_curves
 
 
 def test_energy_history_rows_follow_theory():
@@ -59,3 +59,23 @@ def test_stability_curves_reject_negative_steps():
 def test_energy_history_refuses_unknown_method():
     with pytest.raises(ValueError, match="method"):
         energy_history(methods=("euler",))
+
+
+def test_error_vs_cost_orders_and_counts():
+    data = oscillator_error_vs_cost(METHODS, (32, 64, 128), repeats=1)
+    expected = {"forward_euler": 1, "semi_implicit_euler": 1, "leapfrog": 2,
+                "velocity_verlet": 2, "rk4": 4}
+    for m, p, ev in zip(data.methods, data.order, data.n_evals, strict=True):
+        assert p == pytest.approx(expected[m], abs=0.15)
+        per_step = 4 if m == "rk4" else 1
+        np.testing.assert_array_equal(ev, 1 + per_step * np.array([32, 64, 128]))
+    fig = plot_error_vs_cost(data)
+    line = fig.axes[0].get_lines()[METHODS.index("rk4")]
+    np.testing.assert_allclose(line.get_ydata(), data.error[METHODS.index("rk4")])
+
+
+def test_error_vs_cost_needs_two_counts():
+    with pytest.raises(ValueError, match="n_per_period"):
+        oscillator_error_vs_cost(n_per_period=(16,))
+    with pytest.raises(ValueError, match="n_per_period"):
+        oscillator_error_vs_cost(n_per_period=(2, 16))

@@ -8,19 +8,22 @@ from __future__ import annotations
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.ticker import NullFormatter
 
 from dem_edu.figures import Product
 from dem_edu.integrate import (
     METHODS,
     EnergyHistory,
+    OscillatorCost,
     StabilityCurves,
     energy_history,
+    oscillator_error_vs_cost,
     stability_curves,
 )
-from dem_edu.plotting import new_figure
+from dem_edu.plotting import new_figure, work_precision_axes
 
-__all__ = ["PRODUCTS", "LABELS", "plot_energy", "plot_stability", "energy_figure",
-           "stability_figure"]
+__all__ = ["PRODUCTS", "LABELS", "plot_energy", "plot_stability", "plot_error_vs_cost",
+           "energy_figure", "stability_figure", "error_vs_cost_figure"]
 
 #: Display names of the methods, used as line labels everywhere.
 LABELS = {
@@ -90,6 +93,25 @@ def plot_stability(curves: StabilityCurves) -> Figure:
     return fig
 
 
+def plot_error_vs_cost(data: OscillatorCost) -> Figure:
+    """Work-precision on the oscillator: error over a period against evaluations and wall time."""
+    fig, (ax_evals, ax_wall) = new_figure(1, 2, width=11.0, height=4.2)
+    work_precision_axes(ax_evals, cost_label="evaluations of a(x, v, t) per period",
+                        error_label="max error over one period [m]")
+    work_precision_axes(ax_wall, cost_label="wall time per period [s]",
+                        error_label="max error over one period [m]")
+    for m, err, ev, wall, p in zip(data.methods, data.error, data.n_evals, data.wall_time,
+                                   data.order, strict=True):
+        style = {**_STYLE[m], "marker": "o", "ms": 4}
+        ax_evals.plot(ev, err, label=f"{LABELS[m]} (order {p:.2f})", **style)
+        ax_wall.plot(wall, err, label=LABELS[m], **style)
+    ax_wall.xaxis.set_minor_formatter(NullFormatter())  # a short decade: major labels only
+    ax_evals.set_title(f"oscillator, ω0 = {data.omega0:g} rad/s, one period")
+    ax_evals.legend(fontsize=8)
+    ax_wall.legend(fontsize=8)
+    return fig
+
+
 def energy_figure(fast: bool = False) -> Figure:
     """Energy vs time on the oscillator, ω0Δt = 0.1, 10 periods (2 in the fast version)."""
     n_steps = 126 if fast else 628
@@ -102,9 +124,17 @@ def stability_figure(fast: bool = False) -> Figure:
     return plot_stability(stability_curves(h, METHODS))
 
 
+def error_vs_cost_figure(fast: bool = False) -> Figure:
+    """Error against cost on the oscillator, 8 to 1024 steps per period (to 64 when fast)."""
+    counts = (8, 16, 32, 64) if fast else (8, 16, 32, 64, 128, 256, 512, 1024)
+    return plot_error_vs_cost(oscillator_error_vs_cost(METHODS, counts, repeats=1 if fast else 5))
+
+
 PRODUCTS = [
     Product(name="integrators_energy.png", make=energy_figure,
             description="Energy against time on the undamped oscillator for each integrator"),
     Product(name="integrators_stability.png", make=stability_figure,
             description="Growth per step against ω0Δt for each integrator, limits marked"),
+    Product(name="integrators_error_vs_cost.png", make=error_vs_cost_figure,
+            description="Oscillator error over one period against evaluations and wall time"),
 ]
