@@ -62,13 +62,13 @@ def test_energy_history_refuses_unknown_method():
 
 
 def test_error_vs_cost_orders_and_counts():
-    data = oscillator_error_vs_cost(METHODS, (32, 64, 128), repeats=1)
+    data = oscillator_error_vs_cost(METHODS, (128, 256, 512), repeats=1)
     expected = {"forward_euler": 1, "semi_implicit_euler": 1, "leapfrog": 2,
                 "velocity_verlet": 2, "rk4": 4}
     for m, p, ev in zip(data.methods, data.order, data.n_evals, strict=True):
-        assert p == pytest.approx(expected[m], abs=0.15)
+        assert p == pytest.approx(expected[m], abs=0.1)
         per_step = 4 if m == "rk4" else 1
-        np.testing.assert_array_equal(ev, 1 + per_step * np.array([32, 64, 128]))
+        np.testing.assert_array_equal(ev, 1 + per_step * np.array([128, 256, 512]))
     fig = plot_error_vs_cost(data)
     line = fig.axes[0].get_lines()[METHODS.index("rk4")]
     np.testing.assert_allclose(line.get_ydata(), data.error[METHODS.index("rk4")])
