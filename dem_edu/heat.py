@@ -17,13 +17,14 @@ Stability (DESIGN.md principle 5). Von Neumann's amplification factor of FTCS is
 :math:`G(\theta) = 1 - 4\alpha\sin^2(\theta/2)` (derived with SymPy in
 :mod:`dem_edu.fd.stability`), so :math:`|G| \le 1` for every θ iff α ≤ 1/2: ``ALPHA_MAX``.
 The seed writes the condition as (1 - 2α) > 0, strictly; α = 1/2 exactly (its own
-(Δt, Δx) = (500 s, 1 m) case) is the *marginal* case: no mode grows, but the highest mode is
-not damped either (G = -1 at θ = π) and the solution flips sign from step to step. α ≤ 1/2 runs;
+(Δt, Δx) = (500 s, 1 m) case) is the *marginal* case: no mode grows, but the shortest waves are
+barely damped (G -> -1 as θ -> π) and flip sign from step to step. α ≤ 1/2 runs;
 α > 1/2 is refused with :class:`~dem_edu.errors.UnstableTimeStepError` unless
 ``allow_unstable=True``. On a finite Dirichlet grid of ``kx`` intervals the modes are
 :math:`\theta_m = m\pi/k_x`, m = 1..kx-1, so growth only starts above
-:math:`\alpha = 1/(2\sin^2((k_x-1)\pi/(2k_x)))` (:func:`grid_growth_threshold`; 0.5125 for the
-seed's kx = 10) -- but the maximum principle fails as soon as 1 - 2α < 0.
+:math:`\alpha = 1/(2\sin^2((k_x-1)\pi/(2k_x)))` (:func:`dem_edu.fd.stability.ftcs_grid_modes`;
+0.5125 for the seed's kx = 10; :func:`mode_amplitudes` measures each mode of a run), but the
+maximum principle fails as soon as 1 - 2α < 0.
 
 The analytical solution (:func:`analytical`) is the Fourier sine series of the bar whose
 initial profile is the piecewise-linear interpolant of the grid values: the seed's centre spike
@@ -60,7 +61,6 @@ __all__ = [
     "analytical",
     "ftcs",
     "grid",
-    "grid_growth_threshold",
     "initial_profile",
     "largest_stable_dt",
     "max_error",
@@ -182,21 +182,6 @@ def largest_stable_dt(kappa: float, dx: float) -> float:
     kappa = require_positive("kappa", kappa)
     dx = require_positive("dx", dx)
     return ALPHA_MAX * dx**2 / kappa
-
-
-def grid_growth_threshold(kx: int) -> float:
-    r"""Smallest α at which some mode of a Dirichlet grid of ``kx`` intervals grows:
-    :math:`\alpha^* = 1/(2\sin^2(\theta_{max}/2))`, :math:`\theta_{max} = (k_x-1)\pi/k_x`.
-
-    The grid holds the sine modes m = 1..kx-1 (θ_m = mπ/kx); FTCS multiplies mode m by
-    :math:`G_m = 1 - 4\alpha\sin^2(\theta_m/2)` per step, and |G_m| > 1 first for the highest m.
-    ``kx`` number of intervals (nx - 1) -> α* [-] (> 1/2, tending to 1/2 as kx grows).
-
-    >>> round(grid_growth_threshold(10), 4)
-    0.5125
-    """
-    kx = require_int("kx", kx, minimum=2)
-    return 1.0 / (2.0 * math.sin((kx - 1) * math.pi / (2 * kx)) ** 2)
 
 
 def grid(L: float = SEED.L, dx: float = SEED.dx) -> np.ndarray:

@@ -127,18 +127,14 @@ def test_refusal_names_alpha_limit_and_largest_dt():
     assert info.value.dt_max == pytest.approx((1 / 9) / 2e-3)
 
 
-def test_largest_stable_dt_and_threshold():
+def test_largest_stable_dt():
     assert heat.largest_stable_dt(1e-3, 0.5) == pytest.approx(0.25 / 2e-3)
-    assert heat.grid_growth_threshold(10) == pytest.approx(1 / (2 * math.sin(9 * math.pi / 20)**2))
-    assert 0.5 < heat.grid_growth_threshold(100) < heat.grid_growth_threshold(10)
+    assert heat.largest_stable_dt(1e-3, 1.0) == pytest.approx(500.0)
 
 
 def test_alpha_max_matches_von_neumann_derivation():
     stability = pytest.importorskip("dem_edu.fd.stability")
-    limit = getattr(stability, "FTCS_ALPHA_MAX", None)
-    if limit is None:
-        pytest.skip("dem_edu.fd.stability has no FTCS_ALPHA_MAX yet")
-    assert float(limit) == heat.ALPHA_MAX
+    assert float(stability.ftcs_von_neumann().alpha_max) == heat.ALPHA_MAX
 
 
 # -- breaking it -----------------------------------------------------------------------------

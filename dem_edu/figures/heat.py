@@ -13,6 +13,7 @@ import math
 import numpy as np
 
 from dem_edu import heat
+from dem_edu.fd.stability import amplification_factor, ftcs_grid_modes
 from dem_edu.figures import Product
 from dem_edu.plotting import new_figure, work_precision_axes
 
@@ -92,7 +93,7 @@ def break_it_figure(fast: bool = False, alphas=(0.49, 0.51, 0.6), nt: int | None
         ax = axes[1, j]
         amp = np.abs(r.T - 20.0).max(axis=1)
         c9 = np.abs(heat.mode_amplitudes(r)[:, -1])
-        g = abs(1 - 4 * a * math.sin(theta9 / 2) ** 2)
+        g = abs(float(amplification_factor(a, theta9)))
         n = np.arange(nt + 1)
         ax.semilogy(n, amp, label="max |T - 20| (FTCS)")
         ax.semilogy(n, c9, label="|c₉|, highest grid mode (FTCS)")
@@ -102,7 +103,7 @@ def break_it_figure(fast: bool = False, alphas=(0.49, 0.51, 0.6), nt: int | None
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
     fig.suptitle("Breaking FTCS: α = 1/2 is von Neumann's bound; the 11-point grid's highest "
-                 f"mode grows only above α = {heat.grid_growth_threshold(10):.4f}")
+                 f"mode grows only above α = {ftcs_grid_modes(0.5, 11).alpha_growth:.4f}")
     return fig
 
 
