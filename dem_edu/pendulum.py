@@ -294,15 +294,21 @@ def _printed_form(value: float, decimals: int, printed: float) -> str | None:
     return None
 
 
-def _digit_variants(text: str) -> set[str]:
-    """``text`` (a decimal numeral) with one digit dropped or two neighbouring digits swapped."""
+def _digit_variants(text: str) -> dict[str, str]:
+    """``text`` (a decimal numeral) with one digit dropped or two neighbouring digits swapped.
+
+    Returns {variant: how}, e.g. ``_digit_variants("0.0309")["0.039"]`` is
+    ``'dropped the "0" after "0.03"'``.
+    """
     digits = [i for i, ch in enumerate(text) if ch.isdigit()]
-    out = {text[:i] + text[i + 1:] for i in digits}
+    out = {}
+    for i in digits:
+        out.setdefault(text[:i] + text[i + 1:], f'dropped the "{text[i]}" after "{text[:i]}"')
     for i, j in zip(digits, digits[1:], strict=False):
         chars = list(text)
         chars[i], chars[j] = chars[j], chars[i]
-        out.add("".join(chars))
-    return {s for s in out if s not in ("", ".", "-", "-.") and s != text}
+        out.setdefault("".join(chars), f'swapped "{text[i]}" and "{text[j]}"')
+    return {s: how for s, how in out.items() if s not in ("", ".") and s != text}
 
 
 def _classify(quantity: str, row: int, printed: float, decimals: int, computed: dict,
@@ -328,13 +334,12 @@ def _classify(quantity: str, row: int, printed: float, decimals: int, computed: 
                 f"{shown}")
     candidates = {f"{abs(value):.{d}f}" for d in (decimals, decimals + 1)}
     for text in sorted(candidates):
-        for variant in sorted(_digit_variants(text)):
+        for variant, how in sorted(_digit_variants(text).items()):
             if math.copysign(1.0, printed) == math.copysign(1.0, value) and \
                     abs(float(variant) - abs(printed)) < 1e-3 * unit:
                 return ("digit slip",
-                        f"computed {math.copysign(1, value) * float(text):+.{len(text) - 2}f}"
-                        f" printed as {printed:.{decimals}f}: a digit of {text} dropped or two "
-                        f"neighbouring digits swapped")
+                        f"computed {shown}; the printed {printed:.{decimals}f} is its digits "
+                        f"{text} with one slip: {how}")
     nxt = computed[quantity]
     if row + 1 < len(nxt):
         form = _printed_form(float(nxt[row + 1]), decimals, printed)
