@@ -1,0 +1,181 @@
+"""The ``check``, ``grade`` and ``release`` subcommands of ``dem-edu``.
+
+``dem-edu check NOTEBOOK`` prints a per-check table and the total (``--format json``: one
+object); ``dem-edu grade NOTEBOOK|FOLDER... --report scores.csv`` grades a class, continuing past
+broken submissions (``--format json``: a list); ``dem-edu release LESSONS_DIR --out DIR`` writes
+the student versions. Exit status: 0 whenever grading completed (whatever the scores), 2 for bad
+usage (``ValueError``, printed by :func:`dem_edu.cli.main`), 1 for a failure of the grader
+itself (a broken check module, a child process that cannot start).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+from dem_edu.grading.registry import GraderError, register_lesson
+
+__all__ = ["register"]
+
+EXIT_GRADER = 1
+
+
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--timeout = {text!r}: not a number") from None
+    if not math.isfinite(value) or value <= 0:
+        raise argparse.ArgumentTypeError(f"--timeout = {text}: must be a number of seconds > 0")
+    return value
+
+
+def _jobs(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--jobs = {text!r}: not an integer") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"--jobs = {text}: must be an integer >= 1")
+    return value
+
+
+def _lesson(text: str) -> str:
+    if len(text) != 2 or not text.isdigit():
+        raise argparse.ArgumentTypeError(f"--lesson = {text!r}: must be a two-digit lesson id "
+                                         f"such as 03")
+    return text
+
+
+def _submissions(items: list[str]) -> list[str]:
+    """Expand folders into the notebooks they hold (recursively, checkpoints skipped)."""
+    out: list[str] = []
+    for item in items:
+        path = Path(item)
+        if path.is_dir():
+            found = sorted(str(p) for p in path.rglob("*.ipynb")
+                           if ".ipynb_checkpoints" not in p.parts and p.is_file())
+            if not found:
+                raise ValueError(f"NOTEBOOK = {item!r} is a folder without any .ipynb file")
+            out.extend(found)
+        elif path.exists():
+            out.append(item)
+        else:
+            raise ValueError(f"NOTEBOOK = {item!r} does not exist")
+    return out
+
+
+def _grader_failure(message: str) -> int:
+    print(f"dem-edu: grader error: {message}", file=sys.stderr)
+    return EXIT_GRADER
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--format", choices=["table", "json"], default="table",
+                   help="output: a table for people (default) or JSON")
+    p.add_argument("--timeout", type=_seconds, default=None, metavar="SECONDS",
+                   help="time limit per call of a student function, replacing each "
+                        "exercise's own (default: the exercise's, usually 10 s)")
+    p.add_argument("--lesson", type=_lesson, default=None, metavar="NN",
+                   help="grade as this lesson, whatever the notebook metadata says")
+    p.add_argument("--checks", default=None, metavar="FILE.py",
+                   help="a module of checks (defining EXERCISES) to use for its lesson "
+                        "instead of dem_edu.grading.lessonNN")
+
+
+def _setup(args) -> None:
+    if args.checks:
+        register_lesson(args.checks)
+
+
+def _cmd_check(args) -> int:
+    from dem_edu.grading.grader import grade_notebook
+    from dem_edu.grading.report import format_table, to_json
+
+    if Path(args.notebook).is_dir():
+        raise ValueError(f"NOTEBOOK = {args.notebook!r} is a folder; 'dem-edu grade' grades "
+                         f"folders")
+    [path] = _submissions([args.notebook])
+    try:
+        _setup(args)
+        result = grade_notebook(path, lesson=args.lesson, timeout=args.timeout, jobs=args.jobs)
+    except GraderError as exc:
+        return _grader_failure(str(exc))
+    sys.stdout.write(to_json(result) if args.format == "json" else format_table(result))
+    if result.grader_errors:
+        return _grader_failure(result.grader_errors[0])
+    return 0
+
+
+def _cmd_grade(args) -> int:
+    from dem_edu.grading.grader import grade_notebooks
+    from dem_edu.grading.report import format_summary, to_json, write_csv
+
+    paths = _submissions(args.notebooks)
+    if args.report and Path(args.report).is_dir():
+        raise ValueError(f"--report = {args.report!r} is a folder; give a file name such as "
+                         f"scores.csv")
+    if args.report and not Path(args.report).resolve().parent.is_dir():
+        raise ValueError(f"--report = {args.report!r}: its folder does not exist")
+    progress = None
+    if args.format == "table" and not args.quiet:
+        def progress(r):
+            print(f"graded {r.submission}: {r.score:g}/{r.max_score:g}", file=sys.stderr,
+                  flush=True)
+    try:
+        _setup(args)
+        results = grade_notebooks(paths, lesson=args.lesson, timeout=args.timeout,
+                                  jobs=args.jobs, progress=progress)
+    except GraderError as exc:
+        return _grader_failure(str(exc))
+    if args.report:
+        write_csv(args.report, results)
+    sys.stdout.write(to_json(results) if args.format == "json" else format_summary(results))
+    errors = [e for r in results for e in r.grader_errors]
+    if errors:
+        return _grader_failure(f"{len(errors)} grader error(s), the first: {errors[0]}")
+    return 0
+
+
+def _cmd_release(args) -> int:
+    from dem_edu.grading.release import release
+
+    for path in release(args.lessons_dir, args.out):
+        print(f"wrote {path}")
+    return 0
+
+
+def register(sub) -> None:
+    """Add ``check``, ``grade`` and ``release`` to the ``dem-edu`` subcommands."""
+    p = sub.add_parser("check", help="grade one notebook and print a per-check table",
+                       description="Grade one lesson notebook: the checks are chosen by the "
+                                   "lesson and exercise ids in its metadata, the student code "
+                                   "runs in a separate, time-limited process.")
+    p.add_argument("notebook", metavar="NOTEBOOK")
+    _common(p)
+    p.add_argument("--jobs", type=_jobs, default=None, help="exercises graded in parallel")
+    p.set_defaults(func=_cmd_check)
+
+    g = sub.add_parser("grade", help="grade a class's submissions into a CSV report",
+                       description="Grade many submissions (notebooks, or folders of them), "
+                                   "continuing past broken ones; one CSV row per submission "
+                                   "and check.")
+    g.add_argument("notebooks", nargs="+", metavar="NOTEBOOK")
+    g.add_argument("--report", default=None, metavar="CSV",
+                   help="write the report here (columns submission,lesson,check,points,"
+                        "max_points,message), atomically")
+    _common(g)
+    g.add_argument("--jobs", type=_jobs, default=None,
+                   help="worker processes at a time (default: the CPUs available)")
+    g.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+    g.set_defaults(func=_cmd_grade)
+
+    r = sub.add_parser("release", help="write the student versions of the lessons",
+                       description="Write the student version of every notebook in "
+                                   "LESSONS_DIR: each solution replaced by a stub raising "
+                                   "NotImplementedError, outputs stripped, all else unchanged.")
+    r.add_argument("lessons_dir", metavar="LESSONS_DIR")
+    r.add_argument("--out", required=True, metavar="DIR", help="folder for the student versions")
+    r.set_defaults(func=_cmd_release)

@@ -1,0 +1,243 @@
+"""Grade submissions: find the checks from the notebook's ids, run, judge in this process.
+
+:func:`grade_notebooks` grades a class (a small thread pool, each worker driving child
+processes), :func:`grade_notebook` one submission, :func:`grade_source` one exercise cell, and
+:func:`check` is what a student calls in the notebook. None of them raises for anything a
+submission contains: a broken submission scores zero with the reason.
+"""
+
+from __future__ import annotations
+
+import ast
+import inspect
+import linecache
+import os
+import textwrap
+from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
+
+from dem_edu.grading.checks import CheckResult, Exercise
+from dem_edu.grading.codec import CodecError, decode, encode
+from dem_edu.grading.notebook import (
+    Notebook,
+    NotebookError,
+    function_name,
+    read_notebook,
+    runnable_source,
+)
+from dem_edu.grading.registry import GraderError, LessonChecks, NoChecks, load_lesson
+from dem_edu.grading.report import SubmissionResult
+from dem_edu.grading.sandbox import run_calls
+
+__all__ = ["check", "default_jobs", "grade_notebook", "grade_notebooks", "grade_source"]
+
+
+def default_jobs() -> int:
+    """Worker count for a class: the CPUs this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def grade_source(exercise: Exercise, source: str, function: str | None = None,
+                 timeout: float | None = None) -> tuple[list[CheckResult], list[str]]:
+    """Run one exercise cell's ``source`` in a child and judge it here.
+
+    Returns the check results and the grader errors (empty unless the grader itself failed).
+    """
+    try:
+        source = runnable_source(source)
+        name = function or function_name(source, prefer=exercise.id.split(".", 1)[1])
+    except NotebookError as exc:
+        return exercise.fail_all(str(exc)), []
+    outcome = run_calls(exercise.id, source, name, exercise.calls, exercise.hidden,
+                        timeout if timeout is not None else exercise.timeout)
+    if outcome.grader_error:
+        return exercise.fail_all(f"not graded: {outcome.grader_error}"), [outcome.grader_error]
+    return exercise.judge(outcome.values, outcome.errors), []
+
+
+def _whole(checks: LessonChecks, reason: str) -> tuple[CheckResult, ...]:
+    return tuple(r for ex in checks.exercises.values() for r in ex.fail_all(reason))
+
+
+def _submission_row(reason: str) -> tuple[CheckResult, ...]:
+    return (CheckResult("submission", 0, 0, False, reason),)
+
+
+def _plan(path: str, lesson: str | None, checks: dict[str, LessonChecks]):
+    """Read one submission: ``(lesson, LessonChecks | None, Notebook | None, reason)``."""
+    try:
+        nb: Notebook | None = read_notebook(path)
+        reason = ""
+    except NotebookError as exc:
+        nb, reason = None, str(exc)
+    use = lesson or (nb.lesson if nb else None)
+    if use is None:
+        return "", None, nb, reason or (f"{path}: the notebook has no lesson id (metadata "
+                                        f"dem_edu.lesson); pass --lesson NN to grade it")
+    if use not in checks:
+        try:
+            checks[use] = load_lesson(use)
+        except NoChecks as exc:
+            return use, None, nb, reason or str(exc)
+    return use, checks[use], nb, reason
+
+
+def grade_notebooks(paths: Sequence[str | os.PathLike], *, lesson: str | None = None,
+                    timeout: float | None = None, jobs: int | None = None,
+                    only: Sequence[str] | None = None,
+                    progress: Callable[[SubmissionResult], None] | None = None
+                    ) -> list[SubmissionResult]:
+    """Grade every notebook in ``paths`` (in that order) and return one result each.
+
+    ``lesson`` forces the lesson (else each notebook's metadata decides; an unreadable
+    submission takes the lesson the others agree on); ``timeout`` [s] overrides every
+    exercise's time limit; ``jobs`` is the number of workers (default: the CPUs available);
+    ``only`` restricts grading to these exercise ids. Raises :class:`GraderError` only for a
+    broken check module.
+    """
+    paths = [str(p) for p in paths]
+    checks: dict[str, LessonChecks] = {}
+    plans = [_plan(p, lesson, checks) for p in paths]
+    found = {p[0] for p in plans if p[2] is not None and p[0]}
+    if lesson is None and len(found) == 1:   # an unreadable file of a one-lesson class
+        agreed = found.pop()
+        plans = [_plan(p, agreed, checks) if plan[2] is None else plan
+                 for p, plan in zip(paths, plans, strict=True)]
+
+    tasks = []   # (submission index, exercise, source or None, reason)
+    for i, (_, lc, nb, _reason) in enumerate(plans):
+        if lc is None or nb is None:
+            continue
+        for ex in lc.exercises.values():
+            if only is not None and ex.id not in only:
+                continue
+            cell = nb.find_exercise(ex.id)
+            tasks.append((i, ex, cell.source if cell else None,
+                          "" if cell else f"no exercise cell {ex.id} in the notebook (cell "
+                                              f"metadata dem_edu.exercise)"))
+
+    def work(task):
+        i, ex, source, reason = task
+        if source is None:
+            return i, ex.fail_all(reason), []
+        try:
+            return (i, *grade_source(ex, source, timeout=timeout))
+        except Exception as exc:  # noqa: BLE001 - a grader fault must not stop the class
+            msg = f"grader error while grading {ex.id}: {type(exc).__name__}: {exc}"
+            return i, ex.fail_all(msg), [msg]
+
+    per: dict[int, list] = {i: [] for i in range(len(paths))}
+    errors: dict[int, list[str]] = {i: [] for i in range(len(paths))}
+    workers = max(1, min(jobs or default_jobs(), len(tasks) or 1))
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        for i, results, errs in pool.map(work, tasks):
+            per[i].extend(results)
+            errors[i].extend(errs)
+
+    out = []
+    for i, (use, lc, nb, reason) in enumerate(plans):
+        if lc is None:
+            rows = _submission_row(reason)
+        elif nb is None:
+            rows = _whole(lc, reason) if only is None else tuple(
+                r for ex in lc.exercises.values() if ex.id in only
+                for r in ex.fail_all(reason))
+        else:
+            rows = tuple(per[i])
+        result = SubmissionResult(paths[i], use, rows, tuple(errors[i]))
+        if progress is not None:
+            progress(result)
+        out.append(result)
+    return out
+
+
+def grade_notebook(path: str | os.PathLike, **options) -> SubmissionResult:
+    """Grade one notebook (options as for :func:`grade_notebooks`)."""
+    return grade_notebooks([path], **options)[0]
+
+
+# -- in the notebook ---------------------------------------------------------------------------
+
+def _function_source(func) -> str | None:
+    """The code to run in the child for ``func``: its whole notebook cell, or (a function in a
+    file) the file's top-level imports and the function's definition."""
+    code = getattr(func, "__code__", None)
+    if code is None or "<locals>" in getattr(func, "__qualname__", "<locals>"):
+        return None
+    filename = code.co_filename
+    lines = linecache.getlines(filename)
+    if not lines:
+        return None
+    text = "".join(lines)
+    if not os.path.isfile(filename):     # a notebook cell (IPython keeps it in linecache)
+        return text
+    try:
+        tree = ast.parse(text)
+        imports = [ast.get_source_segment(text, node) for node in tree.body
+                   if isinstance(node, (ast.Import, ast.ImportFrom))]
+        body = textwrap.dedent(inspect.getsource(func))
+    except (SyntaxError, OSError, TypeError):
+        return None
+    return "\n".join([*(s for s in imports if s), body])
+
+
+def _in_process(exercise: Exercise, func) -> list[CheckResult]:
+    values, errors = {}, {}
+    for name, call in exercise.calls.items():
+        try:
+            values[name] = decode(encode(func(*decode(encode(call.args)),
+                                              **decode(encode(call.kwargs)))))
+        except CodecError as exc:
+            errors[name] = f"the function returned {exc}"
+        except Exception as exc:  # noqa: BLE001
+            errors[name] = f"{type(exc).__name__}: {exc}"
+    return exercise.judge(values, errors)
+
+
+def check(exercise_id: str, func, *, timeout: float | None = None) -> None:
+    """Grade ``func`` as the answer to exercise ``exercise_id`` ("NN.name") and print, per
+    check, pass/fail, the points and the message, then the total.
+
+    The function's cell runs in a separate process, exactly as when the instructor grades the
+    notebook (same checks, same time limits, same hidden package functions). If no checks
+    exist yet for the lesson, it says so.
+    """
+    lesson = str(exercise_id).split(".", 1)[0]
+    try:
+        checks = load_lesson(lesson)
+    except NoChecks as exc:
+        print(f"{exercise_id}: cannot be checked yet: {exc}.")
+        return
+    except GraderError as exc:
+        print(f"{exercise_id}: the grader is broken, tell your instructor: {exc}")
+        return
+    exercise = checks.exercises.get(exercise_id)
+    if exercise is None:
+        print(f"{exercise_id}: lesson {lesson} has no checks for this exercise "
+              f"(exercises with checks: {', '.join(checks.exercises) or 'none'}).")
+        return
+    if not callable(func):
+        print(f"{exercise_id}: check needs your function itself, got {type(func).__name__}.")
+        return
+    source = _function_source(func)
+    note = ""
+    if source is None:
+        note = "  (run in this process: your function's source could not be found)"
+        results = _in_process(exercise, func)
+    else:
+        results, errors = grade_source(exercise, source, getattr(func, "__name__", None),
+                                       timeout)
+        if errors:
+            note = f"  (grader error: {errors[0]})"
+    score = sum(r.points for r in results)
+    total = sum(r.max_points for r in results)
+    print(f"{exercise_id}: {score:g}/{total:g} points{note}")
+    for r in results:
+        mark = "PASS" if r.passed else "FAIL"
+        tail = f" - {r.message}" if r.message else ""
+        print(f"  {mark}  {r.points:g}/{r.max_points:g}  {r.id.split('/', 1)[1]}{tail}")
+    if results and all(r.passed for r in results):
+        print("All checks passed.")

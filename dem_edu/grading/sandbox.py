@@ -1,0 +1,285 @@
+"""Run student code in a separate process and bring back plain data (the parent side).
+
+:func:`run_calls` starts :mod:`dem_edu.grading.runner` with ``sys.executable -I`` in a fresh
+temporary folder, in its own process group, with stdin closed and stdout/stderr captured through
+pipes that keep only the first :data:`OUTPUT_CAP` bytes (a huge print is read and dropped, never
+held in memory). Each call has a time limit; a call that hangs is killed with the whole process
+group; a process that dies in a call (``os._exit``, a crash) is restarted for the remaining
+calls. Returned values arrive as JSON lines on a dedicated pipe and are decoded with
+:func:`dem_edu.grading.codec.decode` (never pickle). Nothing here judges a value.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import select
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from dem_edu.grading.checks import Call
+from dem_edu.grading.codec import CodecError, decode, encode
+
+__all__ = ["OUTPUT_CAP", "RunOutcome", "run_calls"]
+
+OUTPUT_CAP = 20_000            # [bytes] of stdout and of stderr kept per child
+CHANNEL_CAP = 128 * 2**20      # [bytes] of returned data accepted per child
+BOOT_TIMEOUT = 60.0            # [s] for the child to start (before any student code runs)
+_ROOT = str(Path(__file__).resolve().parents[2])
+_BOOT = ("import sys, json; sys.path[:0] = json.loads(sys.argv.pop(1)); "
+         "from dem_edu.grading.runner import main; main()")
+_THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
+                "NUMEXPR_NUM_THREADS")
+
+
+@dataclass(frozen=True)
+class RunOutcome:
+    """What came back from running an exercise cell and its calls.
+
+    ``values``: call name -> decoded return value; ``errors``: call name -> why it gave none;
+    ``cell_error``: why the cell itself failed (then every call is in ``errors``);
+    ``grader_error``: a failure of the grader (the child could not start), not of the student;
+    ``stdout``/``stderr``: the first bytes the student code printed; ``seconds``: wall time.
+    """
+
+    values: dict[str, Any]
+    errors: dict[str, str]
+    cell_error: str | None = None
+    grader_error: str | None = None
+    stdout: str = ""
+    stderr: str = ""
+    seconds: float = 0.0
+    restarts: int = field(default=0)
+
+
+class _CappedReader(threading.Thread):
+    """Drain a pipe, keeping only the first ``cap`` bytes."""
+
+    def __init__(self, stream, cap: int):
+        super().__init__(daemon=True)
+        self.stream, self.cap, self.kept, self.dropped = stream, cap, bytearray(), 0
+
+    def run(self) -> None:
+        try:
+            while chunk := self.stream.read1(1 << 16):
+                room = self.cap - len(self.kept)
+                if room > 0:
+                    self.kept += chunk[:room]
+                self.dropped += max(0, len(chunk) - max(room, 0))
+        except (OSError, ValueError):
+            pass
+
+    def text(self) -> str:
+        text = self.kept.decode("utf-8", errors="replace")
+        return text + (f"\n... [{self.dropped} more bytes not kept]" if self.dropped else "")
+
+
+def _child_env() -> dict[str, str]:
+    env = dict(os.environ)
+    env["MPLBACKEND"] = "Agg"
+    for name in _THREAD_VARS:
+        env[name] = "1"
+    return env
+
+
+def _kill(proc: subprocess.Popen) -> None:
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+    try:
+        proc.kill()
+    except ProcessLookupError:
+        pass
+    proc.wait()
+
+
+@dataclass
+class _Attempt:
+    values: dict[str, Any] = field(default_factory=dict)
+    errors: dict[str, str] = field(default_factory=dict)
+    cell_error: str | None = None
+    grader_error: str | None = None
+    finished: bool = False          # "done" seen, or the cell failed
+    stop: bool = False              # do not restart (a time-out)
+    stdout: str = ""
+    stderr: str = ""
+
+
+def _attempt(exercise_id: str, source: str, function: str, hidden: Sequence[str],
+             calls: list[tuple[str, Any, Any]], timeout: float, boot_timeout: float) -> _Attempt:
+    out = _Attempt()
+    tmp = tempfile.mkdtemp(prefix="dem_edu_grading_")
+    job = Path(tmp) / "job.json"
+    job.write_text(json.dumps({"exercise": exercise_id, "source": source, "function": function,
+                               "hidden": list(hidden), "calls": calls}, allow_nan=True),
+                   encoding="utf-8")
+    path = [p for p in [_ROOT, *sys.path] if p and os.path.isdir(p)]
+    read_fd, write_fd = os.pipe()
+    try:
+        proc = subprocess.Popen(
+            [sys.executable, "-I", "-c", _BOOT, json.dumps(path), str(job), str(write_fd)],
+            cwd=tmp, env=_child_env(), stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE, pass_fds=(write_fd,), start_new_session=True)
+    except OSError as exc:
+        os.close(read_fd)
+        os.close(write_fd)
+        shutil.rmtree(tmp, ignore_errors=True)
+        out.grader_error = f"the grading process could not be started ({exc})"
+        out.finished = True
+        return out
+    os.close(write_fd)
+    readers = [_CappedReader(proc.stdout, OUTPUT_CAP), _CappedReader(proc.stderr, OUTPUT_CAP)]
+    for r in readers:
+        r.start()
+
+    phase, current = "boot", None
+    order = [name for name, _, _ in calls]
+    # a phase deadline (reset only by a legitimate step), and a hard one for the whole attempt
+    deadline = time.monotonic() + boot_timeout
+    hard_deadline = deadline + timeout * (len(calls) + 1)
+    buffer, received = b"", 0
+    try:
+        while True:
+            remaining = min(deadline, hard_deadline) - time.monotonic()
+            if remaining <= 0:
+                _kill(proc)
+                limit = f"{timeout:g} s"
+                if phase == "boot":
+                    out.grader_error = f"the grading process did not start within " \
+                                       f"{boot_timeout:g} s"
+                elif phase == "cell":
+                    out.cell_error = f"running the exercise cell took longer than {limit} " \
+                                     f"(an infinite loop or a long computation at top level?)"
+                elif current is not None:
+                    out.errors[current] = f"the function did not return within {limit} " \
+                                          f"(an infinite loop?)"
+                else:
+                    out.grader_error = "the grading process stopped answering"
+                out.stop = True
+                break
+            ready, _, _ = select.select([read_fd], [], [], min(remaining, 1.0))
+            if not ready:
+                continue
+            chunk = os.read(read_fd, 1 << 20)
+            if not chunk:   # the child closed the channel: it ended
+                proc.wait()
+                if out.finished:
+                    break
+                code = proc.returncode
+                how = f"exit code {code}" if code >= 0 else f"killed by signal {-code}"
+                if phase == "boot":
+                    out.grader_error = f"the grading process failed to start ({how})"
+                elif phase == "cell":
+                    out.cell_error = f"the exercise cell ended the process ({how}: os._exit, " \
+                                     f"sys.exit or a crash?)"
+                elif current is not None:
+                    out.errors[current] = f"the process ended during this call ({how}: " \
+                                          f"os._exit or a crash?)"
+                break
+            received += len(chunk)
+            if received > CHANNEL_CAP:
+                _kill(proc)
+                out.errors[current or "?"] = "the function returned too much data"
+                out.stop = True
+                break
+            buffer += chunk
+            *lines, buffer = buffer.split(b"\n")
+            for line in lines:
+                try:
+                    event = json.loads(line)
+                except (ValueError, RecursionError):
+                    continue
+                if not isinstance(event, dict):
+                    continue
+                kind, name = event.get("event"), event.get("call")
+                step = time.monotonic() + timeout
+                if kind == "boot" and phase == "boot":
+                    phase, deadline = "cell", step
+                    hard_deadline = step + timeout * len(calls)
+                elif kind == "cell_error" and phase == "cell":
+                    out.cell_error = str(event.get("message", "the cell failed"))[:1000]
+                    out.finished = True
+                elif kind == "ready" and phase == "cell":
+                    phase, deadline = "calls", step
+                elif kind == "start" and phase == "calls" and current is None and order \
+                        and name == order[0]:
+                    current, deadline = order.pop(0), step
+                elif kind in ("result", "error") and phase == "calls" and name == current \
+                        and current is not None:
+                    deadline = step
+                    if kind == "error":
+                        out.errors[name] = str(event.get("message", "the call failed"))[:1000]
+                    else:
+                        try:
+                            out.values[name] = decode(event.get("value"))
+                        except CodecError as exc:
+                            out.errors[name] = f"the returned value is unreadable ({exc})"
+                    current = None
+                elif kind == "done" and phase == "calls":
+                    out.finished = True
+    finally:
+        if proc.poll() is None:
+            _kill(proc)
+        else:
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)     # stray grandchildren
+            except (ProcessLookupError, PermissionError):
+                pass
+        os.close(read_fd)
+        for r in readers:
+            r.join(timeout=2.0)
+        out.stdout, out.stderr = readers[0].text(), readers[1].text()
+        shutil.rmtree(tmp, ignore_errors=True)
+    return out
+
+
+def run_calls(exercise_id: str, source: str, function: str, calls: Mapping[str, Call],
+              hidden: Sequence[str] = (), timeout: float = 10.0,
+              boot_timeout: float = BOOT_TIMEOUT) -> RunOutcome:
+    """Run the cell ``source`` in a child, call ``function`` with each of ``calls`` (name ->
+    :class:`~dem_edu.grading.checks.Call`) under a ``timeout`` [s] per call (also the limit for
+    running the cell), with the dotted names ``hidden`` unavailable. Never raises for anything
+    the student code does."""
+    start = time.monotonic()
+    encoded = [(name, encode(c.args), encode(c.kwargs)) for name, c in calls.items()]
+    values: dict[str, Any] = {}
+    errors: dict[str, str] = {}
+    stdout, stderr, restarts = [], [], 0
+    cell_error = grader_error = None
+    pending = encoded
+    while pending:
+        att = _attempt(exercise_id, source, function, hidden, pending, timeout, boot_timeout)
+        values.update(att.values)
+        errors.update(att.errors)
+        stdout.append(att.stdout)
+        stderr.append(att.stderr)
+        if att.cell_error or att.grader_error:
+            cell_error, grader_error = att.cell_error, att.grader_error
+            reason = att.cell_error or f"not graded: {att.grader_error}"
+            for name, _, _ in pending:
+                errors.setdefault(name, reason)
+            break
+        done = set(values) | set(errors)
+        left = [c for c in pending if c[0] not in done]
+        if att.stop or att.finished:
+            for name, _, _ in left:
+                errors[name] = "not run: an earlier call of this exercise did not finish"
+            break
+        if len(left) == len(pending):   # no progress: do not loop forever
+            for name, _, _ in left:
+                errors[name] = "not run: the process ended before this call"
+            break
+        pending, restarts = left, restarts + 1
+    return RunOutcome(values, errors, cell_error, grader_error,
+                      "".join(stdout)[: 2 * OUTPUT_CAP], "".join(stderr)[: 2 * OUTPUT_CAP],
+                      time.monotonic() - start, restarts)
