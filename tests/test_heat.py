@@ -175,7 +175,8 @@ def test_alpha_06_grows_at_the_highest_grid_mode_rate():
 def test_divergence_is_caught_with_its_step():
     with pytest.raises(SimulationDiverged) as info:
         heat.ftcs(dt=dt_for(0.6), nt=5000, allow_unstable=True)
-    # amplitude 80 * 1.3413^n overflows 1.8e308 at n = ln(1.8e308/80)/ln(1.3413) ~ 2410
+    # the highest mode (amplitude 16 at t = 0, |G_9| = 1.3413) reaches 1.8e308 at
+    # n = ln(1.8e308/16)/ln(1.3413) ~ 2408; the stencil's sums overflow a step or two earlier
     assert 2380 < info.value.step < 2450
 
 
