@@ -296,3 +296,25 @@ def test_bad_input_is_named(call, words):
         call()
     for w in words:
         assert w in str(info.value)
+
+
+def test_seed_table_agrees_with_a_plain_loop_of_eqs_5_to_7():
+    """A loop written from eqs. (5)-(7) (test-only cross-check of the vectorised integrator)."""
+    dt, rows = 0.001, 25
+    theta, omega, alpha = [THETA0], [0.0], [ALPHA0]
+    for _ in range(rows - 1):
+        omega.append(omega[-1] + alpha[-1] * dt)          # (5)
+        theta.append(theta[-1] + omega[-2] * dt)           # (6): the old omega
+        alpha.append(_alpha(theta[-1]))                    # (7) at the new theta
+    table = pendulum.seed_table(dt=dt, rows=rows)
+    assert table.theta == pytest.approx(theta, abs=1e-14)
+    assert table.omega == pytest.approx(omega, abs=1e-14)
+    assert table.alpha == pytest.approx(alpha, abs=1e-13)
+
+
+def test_exact_solution_is_odd_in_the_release_angle():
+    t = np.linspace(0.0, 4.0, 30)
+    plus, minus = pendulum.exact_solution(t, 1.2), pendulum.exact_solution(t, -1.2)
+    assert minus.theta == pytest.approx(-plus.theta, abs=1e-14)
+    assert minus.omega == pytest.approx(-plus.omega, abs=1e-14)
+    assert minus.period == plus.period
