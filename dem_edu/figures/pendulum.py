@@ -18,7 +18,7 @@ from dem_edu.figures.integrators import LABELS
 from dem_edu.plotting import new_figure, work_precision_axes
 
 __all__ = ["PRODUCTS", "seed_vs_exact_figure", "work_precision_figure", "error_vs_dt_figure",
-           "energy_growth_figure", "table_csv", "comparison_markdown"]
+           "energy_growth_figure", "table_csv", "comparison_markdown", "side_by_side_markdown"]
 
 _COLORS = {"forward_euler": "tab:red", "semi_implicit_euler": "tab:orange",
            "leapfrog": "tab:green", "velocity_verlet": "tab:blue", "rk4": "tab:purple"}
@@ -131,6 +131,21 @@ def comparison_markdown(cmp: pendulum.TableComparison, *, only_disagreements: bo
     cells = sorted(cells, key=lambda c: (c.row, c.quantity))
     body = [f"| {c.t:g} | {c.quantity} | {c.printed:.{c.decimals}f} | {c.computed:.5f} | "
             f"{c.verdict} | {c.explanation} |" for c in cells]
+    return "\n".join(head + body) + "\n"
+
+
+def side_by_side_markdown(cmp: pendulum.TableComparison) -> str:
+    """A Markdown table: per row t, then θ, ω, α as printed and as computed (disagreements bold)."""
+    head = ["| t [s] | θ printed | θ computed | ω printed | ω computed | α printed | α computed |",
+            "| --- " + "| ---: " * 6 + "|"]
+    body = []
+    for row, t in enumerate(cmp.computed.t):
+        parts = [f"{t:g}"]
+        for q in ("theta", "omega", "alpha"):
+            c = cmp.cell(q, row)
+            mark = "" if c.verdict == "agrees" else "**"
+            parts += [f"{mark}{c.printed:.{c.decimals}f}{mark}", f"{c.computed:.{c.decimals + 2}f}"]
+        body.append("| " + " | ".join(parts) + " |")
     return "\n".join(head + body) + "\n"
 
 
