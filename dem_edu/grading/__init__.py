@@ -105,9 +105,11 @@ The tests in ``tests/test_grading_lessons.py`` then prove, for each lesson with 
 module: the instructor notebook scores full marks, the released version scores zero on every
 check (with ``NotImplementedError`` as the reason), and every wrong answer stored as
 ``tests/wrong_answers/NN/<name>.py`` loses points. A wrong-answer file is a whole replacement
-exercise cell (a valid Python module: imports and the wrong function) whose first statement is
+exercise cell (a valid Python module: imports and the wrong function) with a top-level
 ``EXERCISE = "NN.short_name"``; optionally ``FAILS = ["check_name", ...]`` lists checks that
-must fail. At least five per lesson.
+must fail. The wrong answer must run and return values (wrong in its physics, not a crash).
+At least five per lesson, realistic slips: a wrong stencil sign, alpha = kappa*dt/dx, an
+off-by-one time level, a missing factor 2...
 
 Isolation
 ---------

@@ -272,8 +272,9 @@ def run_calls(exercise_id: str, source: str, function: str, calls: Mapping[str, 
         done = set(values) | set(errors)
         left = [c for c in pending if c[0] not in done]
         if att.stop or att.finished:
+            why = next((att.errors[n] for n in att.errors), "it did not finish")
             for name, _, _ in left:
-                errors[name] = "not run: an earlier call of this exercise did not finish"
+                errors[name] = f"not run, since an earlier call of this exercise failed: {why}"
             break
         if len(left) == len(pending):   # no progress: do not loop forever
             for name, _, _ in left:

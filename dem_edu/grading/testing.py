@@ -1,0 +1,103 @@
+"""Helpers for the tests that prove each check can fail (``tests/test_grading_lessons.py``).
+
+A wrong answer is a file ``tests/wrong_answers/NN/<name>.py``: a whole replacement exercise
+cell (a valid Python module with its imports and the wrong function) with a top-level
+``EXERCISE = "NN.short_name"``; optionally a top-level ``FAILS = ["check_name", ...]`` names
+checks that must fail. :func:`grade_replaced` puts it in place of the exercise cell of
+the instructor notebook and grades that exercise only.
+"""
+
+from __future__ import annotations
+
+import ast
+import importlib.util
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+from dem_edu.grading.checks import CheckResult
+from dem_edu.grading.grader import grade_notebook
+from dem_edu.grading.notebook import (
+    EXERCISE_ID,
+    function_name,
+    read_notebook,
+    replace_exercise_source,
+    write_notebook,
+)
+from dem_edu.grading.registry import _REGISTERED, load_lesson
+from dem_edu.grading.sandbox import RunOutcome, run_calls
+
+__all__ = ["WrongAnswer", "grade_replaced", "has_checks", "read_wrong_answer", "run_wrong_answer",
+           "wrong_answers"]
+
+
+@dataclass(frozen=True)
+class WrongAnswer:
+    """A stored wrong answer: its file ``path``, the ``exercise`` id it answers, the cell
+    ``source`` and the checks it must ``fails`` (may be empty: then any lost point will do)."""
+
+    path: Path
+    exercise: str
+    source: str
+    fails: tuple[str, ...] = ()
+
+
+def read_wrong_answer(path: str | os.PathLike) -> WrongAnswer:
+    """Read a wrong-answer file; ``ValueError`` if it does not follow the format."""
+    path = Path(path)
+    source = path.read_text(encoding="utf-8")
+    try:
+        tree = ast.parse(source)
+    except SyntaxError as exc:
+        raise ValueError(f"{path}: not valid Python ({exc.msg}, line {exc.lineno})") from None
+    found: dict[str, object] = {}
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and len(node.targets) == 1 and \
+                isinstance(node.targets[0], ast.Name) and node.targets[0].id in ("EXERCISE",
+                                                                                "FAILS"):
+            try:
+                found[node.targets[0].id] = ast.literal_eval(node.value)
+            except ValueError:
+                raise ValueError(f"{path}: {node.targets[0].id} must be a literal") from None
+    exercise = found.get("EXERCISE")
+    if not isinstance(exercise, str) or not EXERCISE_ID.match(exercise):
+        raise ValueError(f'{path}: needs a top-level EXERCISE = "NN.short_name" '
+                         f"(found {exercise!r})")
+    fails = found.get("FAILS", ())
+    if not isinstance(fails, (list, tuple)) or not all(isinstance(f, str) for f in fails):
+        raise ValueError(f"{path}: FAILS must be a list of check names")
+    return WrongAnswer(path, exercise, source, tuple(fails))
+
+
+def wrong_answers(folder: str | os.PathLike) -> list[WrongAnswer]:
+    """Every wrong answer in ``folder`` (``*.py``, sorted by name)."""
+    folder = Path(folder)
+    return [read_wrong_answer(p) for p in sorted(folder.glob("*.py"))] if folder.is_dir() else []
+
+
+def has_checks(lesson: str) -> bool:
+    """Whether lesson ``lesson`` has a check module (registered or in the package)."""
+    return lesson in _REGISTERED or \
+        importlib.util.find_spec(f"dem_edu.grading.lesson{lesson}") is not None
+
+
+def grade_replaced(notebook: str | os.PathLike, exercise: str, source: str,
+                   folder: str | os.PathLike, timeout: float | None = None
+                   ) -> list[CheckResult]:
+    """Grade only ``exercise`` of ``notebook`` with its cell replaced by ``source``; the
+    modified notebook is written into ``folder``."""
+    nb = read_notebook(notebook)
+    path = Path(folder) / f"replaced_{exercise.replace('.', '_')}.ipynb"
+    write_notebook(replace_exercise_source(nb.data, exercise, source), path)
+    return list(grade_notebook(path, only=[exercise], timeout=timeout).checks)
+
+
+def run_wrong_answer(wrong: WrongAnswer, timeout: float | None = None
+                     ) -> tuple[RunOutcome, list[CheckResult]]:
+    """Run a wrong answer's cell against its exercise's checks: what came back from the child
+    and how each check judged it."""
+    exercise = load_lesson(wrong.exercise.split(".", 1)[0]).exercises[wrong.exercise]
+    name = function_name(wrong.source, prefer=wrong.exercise.split(".", 1)[1])
+    outcome = run_calls(exercise.id, wrong.source, name, exercise.calls, exercise.hidden,
+                        timeout if timeout is not None else exercise.timeout)
+    return outcome, exercise.judge(outcome.values, outcome.errors)

@@ -1,0 +1,14 @@
+EXERCISE = "00.euler_decay"
+FAILS = ["euler_recursion"]
+
+import numpy as np  # noqa: E402
+
+
+def euler_decay(y0, k, dt, n):
+    """Wrong: one step too few (an off-by-one time level)."""
+    y = np.empty(n + 1)
+    y[0] = y0
+    for j in range(n - 1):
+        y[j + 1] = y[j] - dt * k * y[j]
+    y[n] = y[n - 1]
+    return y
