@@ -141,7 +141,9 @@ class Check:
         except CallFailed as exc:
             return CheckResult(cid, 0, self.points, False, str(exc))
         except AssertionError as exc:
-            return CheckResult(cid, 0, self.points, False, self._fail_text(str(exc)))
+            # (pytest's assertion rewriting appends "\nassert ..." in test modules: drop it)
+            text = str(exc).split("\nassert ", 1)[0]
+            return CheckResult(cid, 0, self.points, False, self._fail_text(text))
         except Exception as exc:  # noqa: BLE001 - a wrong type from the student, judged zero
             return CheckResult(cid, 0, self.points, False, self._fail_text(
                 f"the returned value could not be judged ({type(exc).__name__}: {exc})"))

@@ -1,4 +1,4 @@
-"""Read a lesson notebook as JSON (no nbformat needed) and find its exercises.
+r"""Read a lesson notebook as JSON (no nbformat needed) and find its exercises.
 
 The conventions (DESIGN.md "Grading"): the notebook metadata holds ``"dem_edu": {"lesson":
 "NN"}``; an exercise is a code cell whose metadata holds ``"dem_edu": {"exercise":
