@@ -13,6 +13,8 @@ import importlib
 import math
 import sys
 
+from dem_edu.errors import UnstableTimeStepError
+
 __all__ = ["main"]
 
 EXIT_USAGE = 2
@@ -45,8 +47,11 @@ def _render(header: list[str], rows: list[list[str]], fmt: str) -> str:
     if fmt == "csv":
         return "\n".join(",".join(r) for r in [header, *rows]) + "\n"
     widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(header)]
-    line = lambda cells: "| " + " | ".join(c.rjust(w) for c, w in zip(cells, widths)) + " |"  # noqa: E731
-    sep = "| " + " | ".join("-" * (w - 1) + ":" for w in widths) + " |"
+
+    def line(cells):
+        return "| " + " | ".join(c.rjust(w) for c, w in zip(cells, widths, strict=True)) + " |"
+
+    sep = "| " + " | ".join("-" * max(w - 1, 2) + ":" for w in widths) + " |"
     return "\n".join([line(header), sep, *(line(r) for r in rows)]) + "\n"
 
 
@@ -55,7 +60,8 @@ def _tables_pendulum(args) -> str:
 
     table = pendulum.seed_table(dt=args.dt, rows=args.rows)
     rows = [[_fmt_time(t), _fmt(th), _fmt(om), _fmt(al)]
-            for t, th, om, al in zip(table.t, table.theta, table.omega, table.alpha)]
+            for t, th, om, al in zip(table.t, table.theta, table.omega, table.alpha,
+                                     strict=True)]
     return _render(["t", "theta", "omega", "alpha"], rows, args.format)
 
 
@@ -173,7 +179,11 @@ def main(argv: list[str] | None = None) -> int:
     except UsageError as exc:
         print(f"dem-edu: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
-    except ValueError as exc:  # includes UnstableTimeStepError: a user mistake or refusal
+    except UnstableTimeStepError as exc:  # a refusal: name the command line's opt-in
+        message = str(exc).replace("allow_unstable=True", "--allow-unstable")
+        print(f"dem-edu: error: {message}", file=sys.stderr)
+        return EXIT_USAGE
+    except ValueError as exc:  # a user mistake, named by the library
         print(f"dem-edu: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:

@@ -38,7 +38,8 @@ def test_pendulum_table_csv(capsys):
     assert t == pytest.approx([0.01 * i for i in range(10)])
     theta0 = math.pi / 10
     alpha0 = -10.0 * math.sin(theta0)          # eq. (7): -(g/L) sin(theta), g = 10, L = 1
-    # eq. (5)-(6) by hand: omega1 = 0 + alpha0 dt; theta1 = theta0 + 0*dt; theta2 = theta0 + omega1 dt
+    # eqs. (5)-(6) by hand: omega1 = 0 + alpha0 dt; theta1 = theta0 + 0 dt;
+    # theta2 = theta0 + omega1 dt
     omega1 = alpha0 * 0.01
     theta2 = theta0 + omega1 * 0.01
     assert table[1][1:] == [f"{theta0:.4f}", "0.0000", f"{alpha0:.4f}"]
@@ -86,7 +87,7 @@ def test_marginal_heat_case_runs(capsys):
 
 
 @pytest.mark.parametrize("argv, words", [
-    (["tables", "heat", "--dt", "600"], ["alpha", "0.6", "0.5", "500"]),
+    (["tables", "heat", "--dt", "600"], ["alpha", "0.6", "0.5", "500", "--allow-unstable"]),
     (["tables", "heat", "--dx", "3"], ["dx", "3"]),
     (["tables", "pendulum", "--dt", "-1"], ["--dt", "-1"]),
     (["tables", "pendulum", "--dt", "nan"], ["--dt", "nan"]),
