@@ -1,0 +1,17 @@
+EXERCISE = "02.plot_theta"
+FAILS = ["line_data"]
+
+
+def plot_theta(t_a, theta_a, dt_a, t_b, theta_b, dt_b):
+    """theta(t) of two runs on one axes, labelled "dt = <dt> s"."""
+    from matplotlib.figure import Figure
+
+    fig = Figure()
+    ax = fig.add_subplot()
+    # Wrong: theta plotted against the step number, not the time
+    ax.plot(theta_a, label=f"dt = {dt_a:g} s")
+    ax.plot(theta_b, label=f"dt = {dt_b:g} s")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("theta [rad]")
+    ax.legend()
+    return fig

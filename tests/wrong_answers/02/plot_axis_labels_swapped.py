@@ -1,0 +1,17 @@
+EXERCISE = "02.plot_theta"
+FAILS = ["axis_labels_scales"]
+
+
+def plot_theta(t_a, theta_a, dt_a, t_b, theta_b, dt_b):
+    """theta(t) of two runs on one axes, labelled "dt = <dt> s"."""
+    from matplotlib.figure import Figure
+
+    fig = Figure()
+    ax = fig.add_subplot()
+    # Wrong: the axis labels swapped
+    ax.plot(t_a, theta_a, label=f"dt = {dt_a:g} s")
+    ax.plot(t_b, theta_b, label=f"dt = {dt_b:g} s")
+    ax.set_xlabel("theta [rad]")
+    ax.set_ylabel("t [s]")
+    ax.legend()
+    return fig
