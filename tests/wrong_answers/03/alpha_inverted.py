@@ -1,0 +1,7 @@
+EXERCISE = "03.alpha"
+FAILS = ["seed_six_cases", "general_inputs", "scaling"]
+
+
+def alpha(kappa, dt, dx):
+    """Wrong: alpha = kappa*dx**2/dt, dt and dx**2 swapped."""
+    return float(kappa * dx**2 / dt)
