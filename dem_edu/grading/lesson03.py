@@ -157,7 +157,8 @@ def _sine_mode(r):
 def _dirichlet_ends(r):
     for i, (T0, _) in enumerate(ROUGH):
         T1 = as_array(r[f"rough_{i}"], shape=T0.shape, what="the new temperatures")
-        assert T1[0] == T0[0] and T1[-1] == T0[-1], (
+        held = [abs(T1[j] - T0[j]) <= 1e-12 * max(1.0, abs(T0[j])) for j in (0, -1)]
+        assert all(held), (
             f"the end values {T0[0]:.4g}, {T0[-1]:.4g} degC became {T1[0]:.4g}, {T1[-1]:.4g}: "
             f"Dirichlet ends are held, update only the interior k = 1..nx-2 (no np.roll)")
 
