@@ -149,7 +149,9 @@ PERIOD_LARGE = {"one": (1.0, 9.81, 0.6), "minus_one": (-1.0, 9.81, 0.6),
 
 
 def _agm(a: float, b: float) -> float:
-    while abs(a - b) > 1e-15 * a:
+    for _ in range(64):          # converges quadratically: a handful of rounds suffice
+        if abs(a - b) <= 1e-15 * a:
+            break
         a, b = 0.5 * (a + b), math.sqrt(a * b)
     return a
 
@@ -193,10 +195,19 @@ def _large(r):
     for name in PERIOD_LARGE:
         theta0, g, L = r.calls[name].args
         T, expected = _period(r, name), _period_agm(theta0, g, L)
-        assert abs(T - expected) <= 1e-9 * expected, (
+        if abs(T - expected) <= 1e-9 * expected:
+            continue
+        hint = ""
+        k = math.sin(theta0 / 2.0)
+        if abs(k) < 1.0:   # K evaluated at m = k instead of k**2: modulus sqrt(k), K(-m) real too
+            K_m_is_k = math.pi / (2.0 * _agm(1.0, math.sqrt(1.0 - k)))
+            if abs(T - 4.0 * math.sqrt(L / g) * K_m_is_k) <= 1e-9 * expected:
+                hint = " (that is K at m = k: scipy's ellipk takes the parameter m = k**2)"
+        if abs(T / expected - 0.5) < 1e-9:
+            hint = " (half the period: a swing there and back is 4 quarter swings)"
+        raise AssertionError(
             f"at theta0 = {theta0:g} rad, g = {g:g} m/s^2, L = {L:g} m the exact period is "
-            f"4 sqrt(L/g) K(k), k = sin(theta0/2), = {expected:.10g} s; got {T:.10g} s "
-            f"(scipy's ellipk takes m = k**2)")
+            f"4 sqrt(L/g) K(k), k = sin(theta0/2), = {expected:.10g} s; got {T:.10g} s{hint}")
 
 
 def _grows(r):
