@@ -193,7 +193,7 @@ SECOND = Exercise(
 H_ORDER = {
     "power_1p5": np.array([0.2, 0.1, 0.05, 0.025, 0.0125]),
     "negative_2": np.array([1e-3, 3e-3, 1e-2, 4e-2]),            # increasing h
-    "alternating_3": np.geomspace(0.5, 0.01, 6),
+    "mixed_signs_3": np.geomspace(0.5, 0.01, 6),
     "two_points": np.array([0.3, 0.07]),
     "scattered": np.array([0.4, 0.25, 0.2, 0.08, 0.05, 0.01]),    # unevenly spaced in log h
 }
@@ -201,7 +201,8 @@ SCATTER = np.array([0.3, -0.2, 0.1, 0.25, -0.15, 0.05])          # log-error per
 ERRORS = {
     "power_1p5": 3.7 * H_ORDER["power_1p5"] ** 1.5,
     "negative_2": -0.02 * H_ORDER["negative_2"] ** 2,
-    "alternating_3": 5.0 * H_ORDER["alternating_3"] ** 3 * (-1.0) ** np.arange(6),
+    # mostly negative: dropping the negative errors instead of taking |e| leaves one point
+    "mixed_signs_3": 5.0 * H_ORDER["mixed_signs_3"] ** 3 * np.array([-1, -1, 1, -1, -1, -1]),
     "two_points": np.array([0.011, -4e-4]),
     "scattered": 0.9 * H_ORDER["scattered"] * np.exp(SCATTER),
 }
@@ -220,8 +221,8 @@ def _exact_power(r):
 
 
 def _sign_ignored(r):
-    p = as_float(r["alternating_3"], what="observed_order")
-    assert abs(p - 3.0) < 1e-9, (f"for error = ±5 h^3 with alternating signs the order is 3; "
+    p = as_float(r["mixed_signs_3"], what="observed_order")
+    assert abs(p - 3.0) < 1e-9, (f"for error = ±5 h^3 with mixed signs the order is 3; "
                                  f"got {p:.6g}: take log|error|")
 
 

@@ -1,0 +1,10 @@
+EXERCISE = "01.amplification_factor"
+FAILS = ["limits", "one_ftcs_step"]
+
+import numpy as np  # noqa: E402
+
+
+def amplification_factor(alpha, theta):
+    """Wrong: sin^2(theta) instead of sin^2(theta / 2)."""
+    theta = np.asarray(theta, dtype=float)
+    return 1.0 - 4.0 * alpha * np.sin(theta) ** 2
