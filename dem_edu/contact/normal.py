@@ -1,0 +1,475 @@
+r"""Normal contact laws, vectorised over M contacts (seed, "Linear normal contact model" and
+"Adhesive, elasto-plastic normal contact model"; sign convention in :mod:`dem_edu.contact`).
+
+Every law is a small frozen dataclass of its parameters (a *species*, MercuryDPM's word) with a
+pure method ``force(delta, delta_dot, *, R_star, m_star, history) -> NormalForce``: inputs are
+arrays of shape (M,) (or anything broadcastable), the per-contact state (the *interaction*'s
+history; Luding's δ_max) goes in and its updated value comes out, nothing is mutated. A law
+without memory has ``has_history = False`` and returns ``history=None``: a contact model that
+composes it carries no state for it (a null part costs nothing). For δ <= 0 every law returns
+f = 0 (no contact) and, for Luding, resets the memory to 0 (the contact has ended).
+
+Laws
+----
+* :class:`LinearNormal` -- the seed's :math:`f^n = k\delta + \gamma_0 v_n`, i.e.
+  :math:`f = k\delta + \gamma\dot\delta` [N].
+* :class:`HertzNormal` -- :math:`f = \tfrac43 E^*\sqrt{R^*}\,\delta^{3/2}
+  + \alpha\sqrt{m^* K}\,\delta^{1/4}\dot\delta` with :math:`K = \tfrac43 E^*\sqrt{R^*}`
+  (Hertz 1882; the damping has Tsuji et al.'s (1992) form).
+* :class:`LudingNormal` -- Luding's adhesive elasto-plastic law with memory (Granular Matter
+  10 (2008) 235; the seed's k_1, k_2, k_c lines) plus a dashpot :math:`\gamma\dot\delta`.
+
+The dashpot's attractive end (``clip``)
+---------------------------------------
+During restitution (:math:`\dot\delta < 0`) the dashpot term is negative, and near the end of
+the contact it outweighs the spring: :math:`k\delta + \gamma\dot\delta < 0`, a pull between
+dry, non-adhesive particles. ``clip="none"`` (the default, as in the seed's equation, LAMMPS
+without ``limit_damping`` and MercuryDPM) keeps the pull; the contact ends when δ returns to 0
+and for the linear law :math:`e = \exp(-\eta\,t_c)` exactly, with :math:`\eta = \gamma/(2m^*)`,
+:math:`\omega = \sqrt{k/m^* - \eta^2}`, :math:`t_c = \pi/\omega`. ``clip="attractive"`` uses
+:math:`\max(f, 0)`: the force ends earlier, when f reaches 0, at
+:math:`\omega t_f = \pi - 2\chi`, :math:`\chi = \arctan(\eta/\omega)`; the particles then
+separate force-free, so :math:`e = \exp(-\eta t_f)` (larger than without clipping) and δ
+returns to 0 at :math:`t_c = (\pi - 2\chi + \sin 2\chi)/\omega`. (Derivation in
+:func:`dem_edu.contact.parameters.linear_collision`.) The helpers in
+:mod:`dem_edu.contact.parameters` take the same ``clip`` and derive the damping for it, so a
+requested e is what the collision gives. Luding's law is adhesive by design and is never
+clipped.
+
+Hertz damping: the Tsuji form, with e(α) from the collision itself
+------------------------------------------------------------------
+With damping :math:`\alpha\sqrt{m^*K}\,\delta^{1/4}\dot\delta`, scaling δ by the Hertz overlap
+and t by the Hertz time turns the collision into :math:`X'' = -X^{3/2} - \alpha X^{1/4} X'`,
+X(0) = 0, X'(0) = 1: the restitution depends on α alone, not on the impact speed (as measured
+for real spheres at moderate speeds, and unlike a constant dashpot, whose e falls with speed).
+Without clipping, the common closed form (LAMMPS ``damping coeff_restitution`` with hertz,
+EDEM's Hertz-Mindlin) :math:`\alpha = -\sqrt5\,\ln e/\sqrt{\ln^2 e + \pi^2}` gives the
+requested e: an accurate ODE solve of the scaled collision reproduces e to 1e-9 for
+e from 0.05 to 0.99, and the tests measure it again with velocity Verlet. With the attractive
+end clipped the same α gives a larger e (0.550 for a requested 0.5, 0.253 for 0.1), which is
+the disagreement between sources noted in the reference; then α is found by solving the scaled
+collision with the clip and a bracketed root find
+(:func:`dem_edu.contact.parameters.hertz_alpha_from_restitution`).
+
+Luding's law, as implemented
+----------------------------
+Parameters k1 (loading), kp (largest un/reloading stiffness), kc (adhesion), φ_f (plastic flow
+limit) and γ (dashpot). Per contact, with :math:`d = 2R^*` (:math:`2a_i` against a wall):
+
+1. :math:`\delta^*_{max} = \frac{k_p}{k_p - k_1}\,\varphi_f\,d` (∞ when kp = k1: elastic).
+2. Memory grows on loading: if δ > δ_max then :math:`\delta_{max} \leftarrow
+   \min(\delta, \delta^*_{max})`.
+3. :math:`k_2 = k_1 + (k_p - k_1)\,\delta_{max}/\delta^*_{max}` below δ*_max, kp above.
+4. :math:`\delta_0 = (1 - k_1/k_2)\,\delta_{max}`; :math:`f^{hys} = k_2(\delta - \delta_0)`.
+   After step 2 this is :math:`k_1\delta` on virgin loading (δ = δ_max <= δ*_max) and the
+   k2 line below δ_max; beyond δ*_max loading follows the kp line through
+   :math:`(\delta^*_{max}, k_1\delta^*_{max})` (the "fluid limit"), as in MercuryDPM.
+5. Attractive limit: where :math:`f^{hys} < -k_c\delta`, :math:`f^{hys} = -k_c\delta` and the
+   memory is lowered to the δ_max whose unloading line passes through
+   :math:`(\delta, -k_c\delta)`, i.e. the root of :math:`\delta = \frac{k_2(m) - k_1}{k_2(m) +
+   k_c}\,m` *with k2 evaluated at the new m* (a quadratic in m below δ*_max). MercuryDPM keeps
+   the old k2 here, :math:`m = \frac{k_2 + k_c}{k_2 - k_1}\delta`; the two agree when k2 = kp.
+   The consistent root makes the law continuous on reversal: reloading from the attractive
+   branch starts from the force the contact has.
+6. :math:`f = f^{hys} + \gamma\dot\delta`.
+
+kp = k1 is handled explicitly (δ*_max = ∞, k2 = k1, δ0 = 0, no attraction): the law is then
+the elastic spring :math:`k_1\delta` with no hysteresis; nothing divides by kp - k1.
+
+>>> import numpy as np
+>>> law = LudingNormal(k1=1.0e5, kp=5.0e5, kc=1.0e4, phi_f=0.05)
+>>> path = overlap_path([0.0, 1e-4, 0.0], n_per_segment=4)
+>>> tr = trace_force(law, path, R_star=5e-3)
+>>> float(tr.f[4]), float(tr.history[4])                # loaded to δ = 1e-4 on k1
+(10.0, 0.0001)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from dem_edu.errors import require_choice, require_int, require_positive, require_range
+
+__all__ = [
+    "CLIP_CHOICES",
+    "NormalForce",
+    "LinearNormal",
+    "HertzNormal",
+    "LudingNormal",
+    "LudingBranches",
+    "linear_force",
+    "hertz_force",
+    "luding_force",
+    "luding_branches",
+    "ForceTrace",
+    "trace_force",
+    "overlap_path",
+]
+
+#: How the dashpot's attractive end is treated: kept ("none") or cut at f = 0 ("attractive").
+CLIP_CHOICES = ("none", "attractive")
+
+
+def _nonnegative(name: str, value) -> float:
+    return require_range(name, value, 0.0, math.inf)
+
+
+@dataclass(frozen=True)
+class NormalForce:
+    """A normal law's output for M contacts: ``f`` (M,) [N] (> 0 repulsive) and ``history``
+    (M,) the updated per-contact state (Luding: δ_max [m]) or ``None`` for a law without memory.
+
+    Unpacks as a pair: ``f, delta_max_new = luding_force(...)``.
+    """
+
+    f: np.ndarray
+    history: np.ndarray | None = None
+
+    def __iter__(self):
+        return iter((self.f, self.history))
+
+    @property
+    def delta_max(self) -> np.ndarray | None:
+        """Luding's memory δ_max (M,) [m] after this evaluation (``None`` without memory)."""
+        return self.history
+
+
+def _arrays(delta, delta_dot):
+    delta = np.asarray(delta, dtype=float)
+    delta_dot = np.asarray(delta_dot, dtype=float)
+    return delta, delta_dot, delta > 0.0
+
+
+# --------------------------------------------------------------------------------------------
+# Linear spring-dashpot
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class LinearNormal:
+    """Linear spring-dashpot f = kδ + γδ̇ (seed: f^n = kδ + γ_0 v_n).
+
+    ``k`` stiffness [N/m] > 0; ``gamma`` dashpot γ [N s/m] >= 0; ``clip`` one of
+    ``CLIP_CHOICES`` (module docstring). Build it from e and t_c with
+    :func:`dem_edu.contact.parameters.linear_from_restitution`.
+    """
+
+    k: float
+    gamma: float = 0.0
+    clip: str = "none"
+
+    has_history = False
+
+    def __post_init__(self):
+        object.__setattr__(self, "k", require_positive("k", self.k))
+        object.__setattr__(self, "gamma", _nonnegative("gamma", self.gamma))
+        require_choice("clip", self.clip, CLIP_CHOICES)
+
+    def force(self, delta, delta_dot, *, R_star=None, m_star=None, history=None) -> NormalForce:
+        """f = kδ + γδ̇ for δ > 0, else 0; see :func:`linear_force`."""
+        return linear_force(delta, delta_dot, self)
+
+    def initial_history(self, m: int) -> None:
+        """No per-contact state."""
+        return None
+
+
+def linear_force(delta, delta_dot, law: LinearNormal) -> NormalForce:
+    r"""f = kδ + γδ̇ for δ > 0 and f = 0 for δ <= 0 (seed: f^n = kδ + γ_0 v_n).
+
+    ``delta`` overlap [m] and ``delta_dot`` overlap rate [m/s], shapes (M,) (broadcastable);
+    with ``law.clip == "attractive"`` the force is max(f, 0). Returns
+    :class:`NormalForce` with ``f`` (M,) [N] and ``history=None``.
+
+    >>> linear_force([1e-3, -1e-3], [0.1, 0.1], LinearNormal(k=1e4, gamma=2.0)).f.tolist()
+    [10.2, 0.0]
+    """
+    delta, delta_dot, touching = _arrays(delta, delta_dot)
+    f = law.k * delta + law.gamma * delta_dot
+    if law.clip == "attractive":
+        f = np.maximum(f, 0.0)
+    return NormalForce(f=np.where(touching, f, 0.0))
+
+
+# --------------------------------------------------------------------------------------------
+# Hertz
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class HertzNormal:
+    r"""Hertz with Tsuji-form damping: f = Kδ^{3/2} + α sqrt(m* K) δ^{1/4} δ̇, K = (4/3)E* sqrt(R*).
+
+    ``E_star`` effective modulus E* [Pa] > 0 (1/E* = (1-ν_i²)/E_i + (1-ν_j²)/E_j);
+    ``alpha`` dimensionless damping [-] >= 0 (from a restitution coefficient with
+    :func:`dem_edu.contact.parameters.hertz_alpha_from_restitution`); ``clip`` one of
+    ``CLIP_CHOICES``. R* and m* are per contact (arguments of :meth:`force`).
+    """
+
+    E_star: float
+    alpha: float = 0.0
+    clip: str = "none"
+
+    has_history = False
+
+    def __post_init__(self):
+        object.__setattr__(self, "E_star", require_positive("E_star", self.E_star))
+        object.__setattr__(self, "alpha", _nonnegative("alpha", self.alpha))
+        require_choice("clip", self.clip, CLIP_CHOICES)
+
+    def force(self, delta, delta_dot, *, R_star, m_star=None, history=None) -> NormalForce:
+        """See :func:`hertz_force`."""
+        return hertz_force(delta, delta_dot, self, R_star=R_star, m_star=m_star)
+
+    def initial_history(self, m: int) -> None:
+        """No per-contact state."""
+        return None
+
+
+def hertz_force(delta, delta_dot, law: HertzNormal, *, R_star, m_star=None) -> NormalForce:
+    r"""f = (4/3)E* sqrt(R*) δ^{3/2} + α sqrt(m* K) δ^{1/4} δ̇ for δ > 0, else 0.
+
+    Hertz (1882) elastic force; Tsuji, Tanaka & Ishida (1992) damping form.
+    ``delta`` [m], ``delta_dot`` [m/s] (M,); ``R_star`` effective radius [m] and ``m_star``
+    effective mass [kg] (scalars or (M,); m* is needed only when α > 0). Returns
+    :class:`NormalForce` (``f`` (M,) [N], ``history=None``).
+
+    >>> law = HertzNormal(E_star=3.0e6)
+    >>> round(float(hertz_force(1e-4, 0.0, law, R_star=1e-2).f[()]), 9)   # (4/3)·3e6·0.1·1e-6
+    0.4
+    """
+    delta, delta_dot, touching = _arrays(delta, delta_dot)
+    R_star = np.asarray(R_star, dtype=float)
+    d = np.where(touching, delta, 0.0)
+    K = (4.0 / 3.0) * law.E_star * np.sqrt(R_star)
+    f = K * d**1.5
+    if law.alpha > 0.0:
+        if m_star is None:
+            raise ValueError("m_star = None is not allowed when alpha > 0: give the effective "
+                             "mass [kg]")
+        f = f + law.alpha * np.sqrt(np.asarray(m_star, dtype=float) * K) * d**0.25 * delta_dot
+    if law.clip == "attractive":
+        f = np.maximum(f, 0.0)
+    return NormalForce(f=np.where(touching, f, 0.0))
+
+
+# --------------------------------------------------------------------------------------------
+# Luding's adhesive elasto-plastic law
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class LudingNormal:
+    r"""Luding's adhesive elasto-plastic normal law (seed: k_1δ, k_2(δ - δ_0), -k_cδ).
+
+    ``k1`` loading stiffness [N/m] > 0; ``kp`` largest un/reloading stiffness [N/m] >= k1
+    (kp = k1: elastic); ``kc`` adhesion stiffness [N/m] >= 0; ``phi_f`` plastic flow-limit
+    overlap as a fraction of 2R* [-] in [0, 1]; ``gamma`` dashpot [N s/m] >= 0. Per-contact
+    history: δ_max [m], starting at 0. Rules in the module docstring.
+    """
+
+    k1: float
+    kp: float
+    kc: float = 0.0
+    phi_f: float = 0.05
+    gamma: float = 0.0
+
+    has_history = True
+
+    def __post_init__(self):
+        k1 = require_positive("k1", self.k1)
+        kp = require_positive("kp", self.kp)
+        if kp < k1:
+            raise ValueError(f"kp = {self.kp!r} is not allowed: it must be >= k1 = {k1:g} "
+                             "(un/reloading is at least as stiff as loading)")
+        object.__setattr__(self, "k1", k1)
+        object.__setattr__(self, "kp", kp)
+        object.__setattr__(self, "kc", _nonnegative("kc", self.kc))
+        object.__setattr__(self, "phi_f", require_range("phi_f", self.phi_f, 0.0, 1.0))
+        object.__setattr__(self, "gamma", _nonnegative("gamma", self.gamma))
+
+    @property
+    def elastic(self) -> bool:
+        """kp = k1: no plasticity, no hysteresis."""
+        return self.kp == self.k1
+
+    def delta_star(self, R_star) -> np.ndarray:
+        """δ*_max = kp/(kp - k1) · φ_f · 2R* [m] (∞ when kp = k1); ``R_star`` [m], (M,)."""
+        d = 2.0 * np.asarray(R_star, dtype=float)
+        if self.elastic:
+            return np.full(d.shape, np.inf)
+        return self.kp / (self.kp - self.k1) * self.phi_f * d
+
+    def k2(self, delta_max, R_star) -> np.ndarray:
+        """k2(δ_max) = k1 + (kp - k1) δ_max/δ*_max below δ*_max, kp above [N/m]; (M,)."""
+        delta_max = np.asarray(delta_max, dtype=float)
+        if self.elastic:
+            return np.full(np.broadcast(delta_max, np.asarray(R_star)).shape, self.k1)
+        d_star = self.delta_star(R_star)
+        ratio = np.divide(delta_max, d_star, out=np.ones(np.broadcast(delta_max, d_star).shape),
+                          where=d_star > 0.0)
+        return np.where(delta_max >= d_star, self.kp,
+                        self.k1 + (self.kp - self.k1) * np.minimum(ratio, 1.0))
+
+    def force(self, delta, delta_dot, *, R_star, m_star=None, history) -> NormalForce:
+        """See :func:`luding_force` (``history`` is δ_max (M,) [m])."""
+        return luding_force(delta, delta_dot, history, self, R_star=R_star)
+
+    def initial_history(self, m: int) -> np.ndarray:
+        """δ_max = 0 for ``m`` new contacts [m]."""
+        return np.zeros(require_int("m", m, minimum=0))
+
+
+def _lowered_memory(delta, law: LudingNormal, d_star):
+    """The m whose unloading line k2(m)(δ - δ0(m)) passes through (δ, -k_c δ).
+
+    Solves δ = (k2(m) - k1)/(k2(m) + kc) · m. In the kp regime (m >= δ*) this is
+    m = (kp + kc)/(kp - k1) δ; below, k2 = k1 + c m with c = (kp - k1)/δ*, so
+    c m² - c δ m - (k1 + kc) δ = 0 and m = [cδ + sqrt(c²δ² + 4c(k1 + kc)δ)]/(2c).
+    Only called where attraction happens, so kp > k1 there.
+    """
+    m_kp = (law.kp + law.kc) / (law.kp - law.k1) * delta
+    with np.errstate(divide="ignore", invalid="ignore"):
+        c = (law.kp - law.k1) / d_star
+        m_lin = (c * delta + np.sqrt((c * delta) ** 2 + 4.0 * c * (law.k1 + law.kc) * delta)) / (
+            2.0 * c)
+    return np.where(m_kp >= d_star, m_kp, m_lin)
+
+
+def luding_force(delta, delta_dot, delta_max, law: LudingNormal, *, R_star) -> NormalForce:
+    r"""f = f^hys(δ, δ_max) + γδ̇ with f^hys on k1δ, k2(δ - δ0) or -kcδ (Luding 2008).
+
+    Seed: loading k_1δ, un/reloading k_2(δ - δ_0), attraction -k_cδ, with
+    :math:`\delta_0 = (1 - k_1/k_2)\delta_{max}` and δ_max the memory; the rules, including the
+    plastic flow limit and the memory lowered on the attractive branch, are in the module
+    docstring.
+
+    Parameters
+    ----------
+    delta : (M,) overlap [m]; delta_dot : (M,) overlap rate [m/s].
+    delta_max : (M,) memory δ_max [m] before this evaluation (0 for a new contact).
+    law : :class:`LudingNormal`.
+    R_star : effective radius [m] (scalar or (M,)); 2R* = 2a_i against a wall.
+
+    Returns :class:`NormalForce` ``(f, delta_max_new)``, both (M,): f [N], and the memory
+    after this evaluation (0 where δ <= 0: the contact has ended). Pure: nothing is mutated.
+    """
+    delta, delta_dot, touching = _arrays(delta, delta_dot)
+    delta_max = np.asarray(delta_max, dtype=float)
+    shape = np.broadcast(delta, delta_dot, delta_max, np.asarray(R_star)).shape
+    d = np.broadcast_to(np.where(touching, delta, 0.0), shape)
+    d_star = np.broadcast_to(law.delta_star(R_star), shape)
+    # 2. memory grows on loading, up to the plastic flow limit
+    memory = np.where(d > delta_max, np.minimum(d, d_star), delta_max)
+    # 3.-4. the un/reloading line (the loading line k1 δ where δ = δ_max)
+    k2 = law.k2(memory, R_star)
+    delta0 = (1.0 - law.k1 / k2) * memory
+    f_hys = k2 * (d - delta0)
+    # 5. attractive limit; lower the memory to the line through (δ, -kc δ)
+    pulled = f_hys < -law.kc * d
+    if law.elastic or not np.any(pulled):
+        f = f_hys
+    else:
+        f = np.where(pulled, -law.kc * d, f_hys)
+        memory = np.where(pulled, _lowered_memory(d, law, d_star), memory)
+    f = f + law.gamma * delta_dot
+    return NormalForce(f=np.where(touching, f, 0.0), history=np.where(touching, memory, 0.0))
+
+
+@dataclass(frozen=True)
+class LudingBranches:
+    """The lines of Luding's law after loading to ``delta_max`` (theory, for plots and lessons).
+
+    All (M,) or scalar arrays: ``delta_star`` δ*_max [m]; ``k2`` [N/m]; ``delta0`` the
+    zero-force overlap (1 - k1/k2)δ_max [m]; ``delta_min`` = (k2 - k1)/(k2 + kc) δ_max, where
+    the k2 line meets -kcδ [m]; ``f_min`` = -kc δ_min, the largest attraction [N]; ``f_max``
+    the force at δ_max [N].
+    """
+
+    delta_max: np.ndarray
+    delta_star: np.ndarray
+    k2: np.ndarray
+    delta0: np.ndarray
+    delta_min: np.ndarray
+    f_min: np.ndarray
+    f_max: np.ndarray
+
+
+def luding_branches(delta_max, law: LudingNormal, *, R_star) -> LudingBranches:
+    r"""k2(δ_max), δ0 = (1 - k1/k2)δ_max, δ_min = (k2 - k1)/(k2 + kc)δ_max, f_min = -kcδ_min.
+
+    ``delta_max`` [m] (M,) the memory (at most δ*_max for the law's own memory);
+    ``R_star`` [m]. Returns :class:`LudingBranches`.
+    """
+    delta_max = np.asarray(delta_max, dtype=float)
+    k2 = law.k2(delta_max, R_star)
+    delta0 = (1.0 - law.k1 / k2) * delta_max
+    delta_min = (k2 - law.k1) / (k2 + law.kc) * delta_max
+    return LudingBranches(delta_max=delta_max, delta_star=law.delta_star(R_star), k2=k2,
+                          delta0=delta0, delta_min=delta_min, f_min=-law.kc * delta_min,
+                          f_max=k2 * (delta_max - delta0))
+
+
+# --------------------------------------------------------------------------------------------
+# Force against overlap along a prescribed path (the seed's memory-effect loops)
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class ForceTrace:
+    """Force along a prescribed overlap path.
+
+    ``delta`` (n,) or (n, M) overlap [m]; ``f`` same shape, force [N]; ``history`` same shape,
+    the law's memory after each point (Luding: δ_max [m]; ``None`` for a law without memory).
+    """
+
+    delta: np.ndarray
+    f: np.ndarray
+    history: np.ndarray | None
+
+
+def overlap_path(waypoints, n_per_segment: int = 100) -> np.ndarray:
+    """Piecewise-linear overlap path through ``waypoints`` [m], ``n_per_segment`` points each.
+
+    E.g. ``[0, d1, d0, 1.5*d1, -0.1*d1]``: load, unload, reload past δ_max, pull into
+    attraction and out of contact. Returns (n_per_segment·(len-1) + 1,) [m], waypoints included.
+
+    >>> overlap_path([0.0, 2.0, 1.0], n_per_segment=2).tolist()
+    [0.0, 1.0, 2.0, 1.5, 1.0]
+    """
+    w = np.asarray(waypoints, dtype=float)
+    if w.ndim != 1 or w.size < 2 or not np.all(np.isfinite(w)):
+        raise ValueError(f"waypoints = {waypoints!r} is not allowed: give at least two finite "
+                         "overlaps [m]")
+    n = require_int("n_per_segment", n_per_segment, minimum=1)
+    s = np.linspace(0.0, w.size - 1.0, n * (w.size - 1) + 1)
+    return np.interp(s, np.arange(w.size), w)
+
+
+def trace_force(law, delta_path, *, R_star=1.0, m_star=None, delta_dot=None) -> ForceTrace:
+    r"""f_k = law.force(δ_k, δ̇_k, history_{k-1}) along a prescribed path δ_0, δ_1, ...
+
+    The same law the engine uses, evaluated point after point so that the memory carries
+    over (the loop is over path points, i.e. time, not over contacts). ``delta_path`` (n,) or
+    (n, M) [m]; ``R_star`` [m] and ``m_star`` [kg] as the law needs them; ``delta_dot`` the
+    overlap rate at each point [m/s] (same shape; default 0, the quasi-static loop without the
+    dashpot). The memory starts as ``law.initial_history(M)``. Returns :class:`ForceTrace`.
+    """
+    path = np.asarray(delta_path, dtype=float)
+    if path.ndim not in (1, 2) or path.shape[0] < 1 or not np.all(np.isfinite(path)):
+        raise ValueError(f"delta_path of shape {path.shape} is not allowed: it must be a finite "
+                         "(n,) or (n, M) array of overlaps [m]")
+    rate = np.zeros_like(path) if delta_dot is None else np.broadcast_to(
+        np.asarray(delta_dot, dtype=float), path.shape)
+    m = 1 if path.ndim == 1 else path.shape[1]
+    history = law.initial_history(m)
+    forces = np.empty_like(path)
+    memory = None if history is None else np.empty_like(path)
+    for k in range(path.shape[0]):
+        row = np.atleast_1d(path[k])
+        res = law.force(row, np.atleast_1d(rate[k]), R_star=R_star, m_star=m_star,
+                        history=history)
+        history = res.history
+        forces[k] = res.f if path.ndim == 2 else res.f[0]
+        if memory is not None:
+            memory[k] = history if path.ndim == 2 else history[0]
+    return ForceTrace(delta=path, f=forces, history=memory)
