@@ -50,8 +50,9 @@ def _quadratic_exact(r):
         if worst > 1e-9 * (1 + np.max(np.abs(expected))):
             if np.allclose(-d, expected, rtol=1e-9):
                 return "every value has the wrong sign: (u[i+1] - u[i]) / h, not u[i] - u[i+1]"
-            return (f"on u = {a} x^2 + {b} x + {_c} (h = {h}) the values are off "
-                    f"u'(x_i) + (h/2) u'' = 2a x_i + b + a h by up to {worst:.3g}")
+            hint = ": divide by h, not 2h" if np.allclose(2 * d, expected, rtol=1e-9) else ""
+            return (f"on u = {a:g} x^2 {b:+g} x {_c:+g} (h = {h:g}) the values are off "
+                    f"u'(x_i) + (h/2) u'' = 2a x_i + b + a h by up to {worst:.3g}{hint}")
 
 
 def _telescopes(r):
@@ -125,7 +126,7 @@ def _cubic_exact(r):
         worst = float(np.max(np.abs(d - expected)))
         if worst > 1e-8 * (1 + np.max(np.abs(expected))):
             hint = ""
-            if np.allclose(d * h, expected, rtol=1e-6):
+            if np.allclose(d / h, expected, rtol=1e-6):
                 hint = ": divide by h**2, not h"
             elif np.allclose(-d, expected, rtol=1e-6):
                 hint = ": the sign is reversed (u[i+1] - 2 u[i] + u[i-1])"
@@ -273,10 +274,21 @@ def _ftcs_factor(alpha: float, theta: np.ndarray, n: int) -> np.ndarray:
     return np.array(factors)
 
 
+def _real_factor(value, shape: tuple, what: str) -> np.ndarray:
+    """G as a real array; a complex G whose imaginary parts vanish (the exponential form
+    alpha (e^{i theta} + e^{-i theta}) + 1 - 2 alpha evaluated as is) counts as real."""
+    if isinstance(value, np.ndarray) and value.dtype.kind == "c":
+        imag = float(np.max(np.abs(value.imag), initial=0.0))
+        assert imag < 1e-12, (f"{what} has imaginary parts up to {imag:.3g}: the FTCS update is "
+                              f"symmetric in k+1 and k-1, so G is real")
+        value = value.real
+    return as_array(value, shape=shape, what=what)
+
+
 def _limits(r):
     for name in ("half_turn", "unstable"):
         alpha, theta = r.calls[name].args
-        G = as_array(r[name], shape=theta.shape, what=f"G for alpha = {alpha}")
+        G = _real_factor(r[name], theta.shape, f"G for alpha = {alpha}")
         at0, atpi = np.isclose(theta, 0.0), np.isclose(np.abs(theta), np.pi)
         assert np.allclose(G[at0], 1.0, atol=1e-12), (
             f"at theta = 0 (a uniform field) the factor must be 1; got {G[at0][0]:.6g}")
@@ -288,7 +300,7 @@ def _limits(r):
 def _one_ftcs_step(r):
     for name in ("modes", "marginal"):
         alpha, theta = r.calls[name].args
-        G = as_array(r[name], shape=theta.shape, what=f"G for alpha = {alpha}")
+        G = _real_factor(r[name], theta.shape, f"G for alpha = {alpha}")
         expected = _ftcs_factor(alpha, theta, N_MODES)
         assert np.max(np.abs(expected.imag)) < 1e-12        # FTCS is symmetric: G is real
         worst = int(np.argmax(np.abs(G - expected.real)))
@@ -299,7 +311,7 @@ def _one_ftcs_step(r):
 
 def _alpha_zero(r):
     _alpha, theta = r.calls["frozen"].args
-    G = as_array(r["frozen"], shape=theta.shape)
+    G = _real_factor(r["frozen"], theta.shape, "G for alpha = 0")
     assert np.allclose(G, 1.0, atol=1e-14), (
         f"with alpha = 0 nothing diffuses and every mode keeps its amplitude (G = 1); got "
         f"{G.min():.6g} .. {G.max():.6g}")
