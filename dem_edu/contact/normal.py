@@ -68,9 +68,11 @@ limit) and γ (dashpot). Per contact, with :math:`d = 2R^*` (:math:`2a_i` agains
    memory is lowered to the δ_max whose unloading line passes through
    :math:`(\delta, -k_c\delta)`, i.e. the root of :math:`\delta = \frac{k_2(m) - k_1}{k_2(m) +
    k_c}\,m` *with k2 evaluated at the new m* (a quadratic in m below δ*_max). MercuryDPM keeps
-   the old k2 here, :math:`m = \frac{k_2 + k_c}{k_2 - k_1}\delta`; the two agree when k2 = kp.
-   The consistent root makes the law continuous on reversal: reloading from the attractive
-   branch starts from the force the contact has.
+   the old k2 here, :math:`m = \frac{k_2 + k_c}{k_2 - k_1}\delta`, which agrees only when k2
+   is held at kp (its constant-unloading-stiffness option); otherwise the recomputed line
+   misses the point (δ, -kcδ) and the force jumps when the motion reverses. The consistent
+   root makes the law continuous on reversal: reloading from the attractive branch starts
+   from the force the contact has, and evaluating twice at the same δ changes nothing.
 6. :math:`f = f^{hys} + \gamma\dot\delta`.
 
 kp = k1 is handled explicitly (δ*_max = ∞, k2 = k1, δ0 = 0, no attraction): the law is then
