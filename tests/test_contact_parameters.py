@@ -1,0 +1,290 @@
+"""Physical parameters -> stiffness, damping, contact time and time steps, against theory.
+
+Independent methods: the collisions are integrated here with scipy's ``solve_ivp`` (an adaptive
+Runge-Kutta with event location, not the package's integrators); closed forms are written out
+in the tests; hand calculations are shown in comments.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import quad, solve_ivp
+
+from dem_edu.contact import (
+    hertz_alpha_closed_form,
+    hertz_alpha_from_restitution,
+    hertz_force,
+    hertz_from_restitution,
+    hertz_impact,
+    hertz_restitution,
+    hertz_time_step,
+    linear_collision,
+    linear_force,
+    linear_from_restitution,
+    linear_from_stiffness,
+    linear_time_step,
+    pair_properties,
+    rayleigh_time_step,
+)
+from dem_edu.contact.parameters import HERTZ_TIME_CONSTANT
+from dem_edu.errors import UnstableTimeStepError
+from dem_edu.integrate import integrate
+
+
+def measure(force, m_star, v=1.0, t_end=1.0):
+    """e and t_c (duration of δ > 0) of m* δ'' = -f(δ, δ'), δ(0) = 0, δ'(0) = v, by solve_ivp."""
+
+    def rhs(t, y):
+        return [y[1], -force(y[0], y[1]) / m_star]
+
+    def leave(t, y):
+        return y[0]
+
+    leave.terminal, leave.direction = True, -1.0
+    s = 1e-9 * v * t_end  # start just inside the contact
+    sol = solve_ivp(rhs, (s / v, t_end), [s, v], method="DOP853", events=leave, rtol=1e-11,
+                    atol=1e-16)
+    assert sol.t_events[0].size == 1, "the particles did not separate"
+    return -sol.y_events[0][0][1] / v, sol.t_events[0][0]
+
+
+# --------------------------------------------------------------------------------------------
+# Pairs
+# --------------------------------------------------------------------------------------------
+
+def test_pair_properties_sphere_sphere_and_wall():
+    # glass, a = 1 mm: m = 4π(1e-3)³·2500/3 = 1.0472e-5 kg
+    m = 4.0 / 3.0 * math.pi * 1e-9 * 2500.0
+    p = pair_properties(1e-3, 2500.0, youngs=7e10, poisson=0.25)
+    assert p.m_star == pytest.approx(m / 2) and p.R_star == pytest.approx(0.5e-3)
+    assert p.E_star == pytest.approx(7e10 / (2 * (1 - 0.0625)))
+    w = pair_properties(1e-3, 2500.0, youngs=7e10, poisson=0.25, target="wall")
+    assert w.m_star == pytest.approx(m) and w.R_star == pytest.approx(1e-3)
+    assert w.E_star == pytest.approx(7e10 / (1 - 0.0625))
+    u = pair_properties(1e-3, 2500.0, radius_j=3e-3, density_j=1000.0)
+    m_j = 4.0 / 3.0 * math.pi * 27e-9 * 1000.0
+    assert u.m_star == pytest.approx(m * m_j / (m + m_j))
+    assert u.R_star == pytest.approx(3e-6 / 4e-3) and u.E_star is None
+    assert "m* = m_i m_j/(m_i + m_j)" in str(u)
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    (dict(radius=-1.0, density=1.0), "radius"),
+    (dict(radius=1.0, density=0.0), "density"),
+    (dict(radius=1.0, density=1.0, youngs=1e9, poisson=0.5), "poisson"),
+    (dict(radius=1.0, density=1.0, youngs=1e9, poisson=-1.0), "poisson"),
+    (dict(radius=1.0, density=1.0, youngs=1e9), "youngs"),
+    (dict(radius=1.0, density=1.0, target="plane"), "target"),
+])
+def test_pair_properties_bad_input(kwargs, name):
+    with pytest.raises(ValueError, match=rf"^{name} = .* not allowed"):
+        pair_properties(**kwargs)
+
+
+def test_poisson_message_names_the_open_interval():
+    with pytest.raises(ValueError, match=r"poisson = 0.6 is not allowed: it must lie in \(-1, "
+                                         r"0.5\)"):
+        pair_properties(1.0, 1.0, youngs=1e9, poisson=0.6)
+
+
+# --------------------------------------------------------------------------------------------
+# Linear: (e, t_c) -> (k, γ) -> measured (e, t_c)
+# --------------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("e", [0.1, 0.5, 0.9, 1.0])
+def test_linear_from_restitution_closed_form_without_clip(e):
+    m, t_c = 2e-3, 1e-3
+    p = linear_from_restitution(e, t_c, m)
+    assert p.gamma == pytest.approx(-2 * m * math.log(e) / t_c, abs=1e-15)
+    assert p.k == pytest.approx(m * (math.pi**2 / t_c**2 + (math.log(e) / t_c) ** 2))
+    assert p.law.k == p.k and p.law.gamma == p.gamma and p.law.clip == "none"
+
+
+@pytest.mark.parametrize("clip", ["none", "attractive"])
+@pytest.mark.parametrize("e", [0.2, 0.5, 0.8])
+def test_linear_round_trip_measured_by_an_independent_integration(e, clip):
+    m, t_c = 2e-3, 1e-3
+    p = linear_from_restitution(e, t_c, m, clip=clip)
+
+    def force(d, dd):
+        return float(linear_force(d, dd, p.law).f)
+
+    e_meas, t_meas = measure(force, m, t_end=10 * t_c)
+    assert e_meas == pytest.approx(e, rel=1e-7)
+    assert t_meas == pytest.approx(t_c, rel=1e-7)
+    coll = linear_collision(p.k, p.gamma, m, clip)
+    assert (coll.e, coll.t_c) == pytest.approx((e, t_c), rel=1e-12)
+
+
+def test_clipped_restitution_closed_form_and_its_lower_bound():
+    # The same dashpot clipped: e = exp(-η(π - 2χ)/ω), χ = atan(η/ω) (derived in
+    # test_contact_normal), larger than exp(-ηπ/ω); it tends to exp(-2) at critical damping.
+    k, m, gamma = 1e4, 1e-3, 0.4
+    eta, omega = gamma / (2 * m), math.sqrt(k / m - (gamma / (2 * m)) ** 2)
+    chi = math.atan(eta / omega)
+    c = linear_collision(k, gamma, m, "attractive")
+    assert c.e == pytest.approx(math.exp(-eta * (math.pi - 2 * chi) / omega), rel=1e-12)
+    assert c.e > linear_collision(k, gamma, m).e
+    assert c.t_force < c.t_c < math.pi / omega
+    near_critical = linear_collision(k, 0.999999 * 2 * math.sqrt(k * m), m, "attractive")
+    assert near_critical.e == pytest.approx(math.exp(-2.0), rel=1e-2)
+    with pytest.raises(ValueError, match=r"e = 0.1 is not allowed with clip='attractive'"):
+        linear_from_restitution(0.1, 1e-3, 1e-3, clip="attractive")
+
+
+@pytest.mark.parametrize("clip", ["none", "attractive"])
+def test_linear_from_stiffness(clip):
+    k, m, e = 5e3, 1e-3, 0.4
+    p = linear_from_stiffness(k, e, m, clip=clip)
+    if clip == "none":  # LAMMPS coeff_restitution for hooke
+        L = math.log(e)
+        assert p.gamma == pytest.approx(-2 * L * math.sqrt(k * m) / math.sqrt(math.pi**2 + L * L))
+    e_meas, t_meas = measure(lambda d, dd: float(linear_force(d, dd, p.law).f), m,
+                             t_end=10 * p.t_c)
+    assert e_meas == pytest.approx(e, rel=1e-7) and t_meas == pytest.approx(p.t_c, rel=1e-7)
+
+
+def test_linear_bad_input():
+    with pytest.raises(ValueError, match=r"^e = 0 is not allowed: it must lie in \(0, 1\]"):
+        linear_from_restitution(0, 1e-3, 1e-3)
+    with pytest.raises(ValueError, match=r"^e = 1.2 is not allowed"):
+        linear_from_stiffness(1e3, 1.2, 1e-3)
+    with pytest.raises(ValueError, match=r"^t_c = -1"):
+        linear_from_restitution(0.5, -1, 1e-3)
+    with pytest.raises(ValueError, match=r"^gamma = 3.0 is not allowed: the dashpot must be "
+                                         r"underdamped"):
+        linear_collision(1e3, 3.0, 1e-3)          # 2 sqrt(k m) = 2
+    with pytest.raises(ValueError, match=r"^clip"):
+        linear_from_restitution(0.5, 1e-3, 1e-3, clip="yes")
+
+
+# --------------------------------------------------------------------------------------------
+# Hertz
+# --------------------------------------------------------------------------------------------
+
+def test_hertz_impact_against_an_independent_integration():
+    p = pair_properties(1e-3, 2500.0, youngs=7e10, poisson=0.25)
+    v = 1.0
+    imp = hertz_impact(p.E_star, p.R_star, p.m_star, v)
+    K = 4.0 / 3.0 * p.E_star * math.sqrt(p.R_star)
+    e_meas, t_meas = measure(lambda d, dd: K * max(d, 0.0) ** 1.5, p.m_star, v, t_end=1e-4)
+    assert e_meas == pytest.approx(1.0, rel=1e-8)
+    assert imp.t_c == pytest.approx(t_meas, rel=1e-7)
+    assert imp.delta_max == pytest.approx((5 * p.m_star * v**2 / (4 * K)) ** 0.4, rel=1e-12)
+    assert imp.f_max == pytest.approx(K * imp.delta_max**1.5)
+    assert imp.k_tangent_max == pytest.approx(1.5 * K * imp.delta_max**0.5)
+    # the literature's 2.87 is the exact 2I(15/16)^{2/5} = 2.868 rounded
+    integral = quad(lambda x: (1 - x**2.5) ** -0.5, 0, 1)[0]
+    assert HERTZ_TIME_CONSTANT == pytest.approx(integral, rel=1e-9)
+    assert 2 * integral * (15 / 16) ** 0.4 == pytest.approx(2.87, abs=2.5e-3)
+    assert imp.t_c_approx == pytest.approx(imp.t_c, rel=2e-3)
+
+
+@pytest.mark.parametrize("e", [0.05, 0.3, 0.7, 0.95])
+def test_hertz_closed_form_damping_gives_the_requested_restitution_unclipped(e):
+    alpha = hertz_alpha_closed_form(e)
+    L = math.log(e)
+    assert alpha == pytest.approx(-math.sqrt(5) * L / math.sqrt(L * L + math.pi**2))
+    assert hertz_restitution(alpha) == pytest.approx(e, rel=1e-7)
+    assert hertz_alpha_from_restitution(e) == alpha
+
+
+@pytest.mark.parametrize("clip", ["none", "attractive"])
+@pytest.mark.parametrize("speed", [0.05, 3.0])
+def test_hertz_round_trip_by_an_independent_integration(clip, speed):
+    pair = pair_properties(2e-3, 1200.0, youngs=1e8, poisson=0.3, target="wall")
+    hp = hertz_from_restitution(pair.E_star, 0.5, clip=clip)
+    t_end = 10 * hertz_impact(pair.E_star, pair.R_star, pair.m_star, speed).t_c
+
+    def force(d, dd):
+        return float(hertz_force(d, dd, hp.law, R_star=pair.R_star, m_star=pair.m_star).f)
+
+    e_meas, _ = measure(force, pair.m_star, speed, t_end)
+    assert e_meas == pytest.approx(0.5, rel=1e-6)
+
+
+def test_clipping_makes_the_closed_form_overestimate_e():
+    alpha = hertz_alpha_closed_form(0.5)
+    e_clip = hertz_restitution(alpha, clip="attractive")
+    assert e_clip > 0.53
+    assert hertz_alpha_from_restitution(0.5, clip="attractive") > alpha
+    hp = hertz_from_restitution(1e9, 0.5, clip="attractive")
+    assert hp.e_closed_form == pytest.approx(e_clip)
+    assert "α" in str(hp)
+
+
+def test_hertz_bad_input():
+    with pytest.raises(ValueError, match=r"^e = 0.0 is not allowed"):
+        hertz_from_restitution(1e9, 0.0)
+    with pytest.raises(ValueError, match=r"^e = 0.001 is not allowed for the Hertz law"):
+        hertz_alpha_from_restitution(0.001, clip="attractive")
+    with pytest.raises(ValueError, match=r"^speed = 0"):
+        hertz_impact(1e9, 1e-3, 1e-3, 0)
+
+
+# --------------------------------------------------------------------------------------------
+# Time steps
+# --------------------------------------------------------------------------------------------
+
+def test_linear_time_step_critical_and_recommended():
+    k, m = 1e4, 1e-3                    # ω0 = sqrt(1e7) = 3162.3 rad/s
+    ts = linear_time_step(k, m)
+    assert ts.dt_critical == pytest.approx(2 * math.sqrt(m / k))
+    assert ts.dt_recommended == pytest.approx(math.pi * math.sqrt(m / k) / 50)
+    assert ts.ratio == pytest.approx(math.pi / 100)
+    assert linear_time_step(k, m, method="rk4").dt_critical == pytest.approx(
+        2 * math.sqrt(2) * math.sqrt(m / k))
+    fe = linear_time_step(k, m, method="forward_euler")
+    assert fe.dt_critical == 0.0 and fe.ratio == math.inf
+    damped = linear_time_step(k, m, gamma=0.5, steps_per_contact=20)
+    eta = 0.5 / (2 * m)
+    assert damped.t_c == pytest.approx(math.pi / math.sqrt(k / m - eta**2))
+    assert damped.dt_recommended == pytest.approx(damped.t_c / 20)
+    assert "Δt_crit" in str(ts)
+
+
+def test_critical_step_is_the_integrators_limit():
+    k, m = 1e4, 1e-3
+    ts = linear_time_step(k, m)
+    omega0 = math.sqrt(k / m)
+
+    def acc(x, v, t):
+        return -k / m * x
+
+    integrate(acc, 0.0, 1.0, 0.999 * ts.dt_critical, 10, omega0=omega0)
+    with pytest.raises(UnstableTimeStepError) as err:
+        integrate(acc, 0.0, 1.0, 1.001 * ts.dt_critical, 10, omega0=omega0)
+    assert err.value.dt_max == pytest.approx(ts.dt_critical)
+
+
+def test_rayleigh_and_hertz_time_step():
+    # glass, a = 1 mm: G = 7e10/2.5 = 2.8e10 Pa, sqrt(ρ/G) = 2.98807e-4 s/m,
+    # T_R = π·1e-3·2.98807e-4/(0.1631·0.25 + 0.8766) = 9.38723e-7/0.917375 = 1.02328e-6 s
+    t_r = rayleigh_time_step(1e-3, 2500.0, 7e10, 0.25)
+    assert t_r == pytest.approx(math.pi * 1e-3 * math.sqrt(2500 / 2.8e10) / 0.917375, rel=1e-12)
+    assert t_r == pytest.approx(1.02328e-6, rel=1e-5)
+    pair = pair_properties(1e-3, 2500.0, youngs=7e10, poisson=0.25)
+    ts = hertz_time_step(pair, 1.0)
+    assert ts.dt_recommended == pytest.approx(0.2 * t_r) and ts.rayleigh == t_r
+    imp = hertz_impact(pair.E_star, pair.R_star, pair.m_star, 1.0)
+    k_t = 2 * pair.E_star * math.sqrt(pair.R_star * imp.delta_max)
+    assert ts.dt_critical == pytest.approx(2 / math.sqrt(k_t / pair.m_star))
+    assert ts.dt_recommended < ts.dt_critical
+    assert ts.steps_per_contact == pytest.approx(imp.t_c / (0.2 * t_r))
+    # unequal spheres: the smaller sphere's T_R governs
+    two = pair_properties(1e-3, 2500.0, youngs=7e10, poisson=0.25, radius_j=0.5e-3)
+    assert hertz_time_step(two, 1.0, fraction=0.1).rayleigh == pytest.approx(t_r / 2)
+    with pytest.raises(ValueError, match="E_star"):
+        hertz_time_step(pair_properties(1e-3, 2500.0), 1.0)
+    with pytest.raises(ValueError, match=r"^fraction = 1.5"):
+        hertz_time_step(pair, 1.0, fraction=1.5)
+
+
+def test_results_are_frozen():
+    p = linear_from_restitution(0.5, 1e-3, 1e-3)
+    with pytest.raises(AttributeError):
+        p.k = 1.0
+    assert isinstance(p.derivation, tuple) and np.isfinite(p.k)
