@@ -33,6 +33,7 @@ from dem_edu.contact import (
     LinearNormal,
     LudingNormal,
     NormalForce,
+    hertz_alpha_from_restitution,
     hertz_force,
     linear_force,
     luding_branches,
@@ -210,7 +211,7 @@ def test_hertz_elastic_impact_against_hertz_theory():
     E_star, a_i, a_j, v = 1.0e8, 1e-3, 1.5e-3, 0.5
     R_star = a_i * a_j / (a_i + a_j)
     dmax, fmax, t_c = hertz_theory(E_star, R_star, M_STAR, v)
-    r = collide(HertzNormal(E_star), dt=t_c / 2000, t_c_guess=t_c, speed=v)
+    r = collide(HertzNormal(E_star), dt=t_c / 1000, t_c_guess=t_c, speed=v)
     assert r["delta_max"] == pytest.approx(dmax, rel=1e-4)
     assert r["f_max"] == pytest.approx(fmax, rel=1e-3)
     assert r["t_c"] == pytest.approx(t_c, rel=2e-3)
@@ -224,8 +225,22 @@ def test_hertz_damping_restitution_is_independent_of_speed(speed):
     alpha = -math.sqrt(5) * L / math.sqrt(L * L + math.pi**2)
     law = HertzNormal(1.0e8, alpha)
     t_c = hertz_theory(1.0e8, 6e-4, M_STAR, speed)[2] * 1.2
-    r = collide(law, dt=t_c / 2000, t_c_guess=t_c, speed=speed)
+    r = collide(law, dt=t_c / 1000, t_c_guess=t_c, speed=speed)
     assert r["e"] == pytest.approx(0.5, rel=5e-3)
+
+
+@pytest.mark.parametrize("speed", [0.1, 2.0])
+def test_clipped_hertz_damping_from_the_package_gives_the_requested_e(speed):
+    # α for the clipped law comes from the package's scaled-collision solve (scipy); measured
+    # here with velocity Verlet on the dimensional problem, at two speeds
+    alpha = hertz_alpha_from_restitution(0.5, clip="attractive")
+    law = HertzNormal(1.0e8, alpha, clip="attractive")
+    t_c = hertz_theory(1.0e8, 6e-4, M_STAR, speed)[2] * 1.2
+    r = collide(law, dt=t_c / 1000, t_c_guess=t_c, speed=speed)
+    assert r["e"] == pytest.approx(0.5, rel=5e-3)
+    # the unclipped closed form would have missed: the same α without the clip gives less
+    assert collide(HertzNormal(1.0e8, alpha), dt=t_c / 1000, t_c_guess=t_c,
+                   speed=speed)["e"] < 0.48
 
 
 # --------------------------------------------------------------------------------------------
@@ -285,13 +300,13 @@ def test_unload_and_reload_on_the_same_line_then_k1_past_delta_max():
 
 
 def test_branches_meet_at_delta_star_and_delta0():
-    path = overlap_path([0.0, 2 * D_STAR, 0.0], 2000)
+    path = overlap_path([0.0, 2 * D_STAR, 0.0], 800)
     tr = trace_force(LAW, path, R_star=R)
     step = path[1] - path[0]
     jumps = np.abs(np.diff(tr.f))
     assert jumps.max() <= max(KP, KC) * step * (1 + 1e-9)      # no jump anywhere
     # the kp line past δ* passes through (δ*, k1 δ*)
-    beyond = (path > D_STAR) & (np.arange(path.size) <= 2000)
+    beyond = (path > D_STAR) & (np.arange(path.size) <= 800)
     delta0_star = (1 - K1 / KP) * D_STAR
     assert tr.f[beyond] == pytest.approx(KP * (path[beyond] - delta0_star), rel=1e-10)
     assert KP * (D_STAR - delta0_star) == pytest.approx(K1 * D_STAR)
