@@ -7,7 +7,9 @@ For each ``lessons/NN_*.ipynb`` whose lesson has a check module ``dem_edu/gradin
    ``NotImplementedError`` (so the cells themselves run: no collection errors);
 3. every exercise cell has checks and every checked exercise has a cell;
 4. every wrong answer in ``tests/wrong_answers/NN/*.py`` runs, returns values and loses points
-   (and fails the checks its ``FAILS`` names); a lesson has at least five.
+   (and fails the checks its ``FAILS`` names); a lesson has at least five;
+5. every answer in ``tests/wrong_answers/NN/calls_package/*.py``, which only calls the package's
+   own implementation, fails each call on the hidden function and scores zero.
 
 The wrong-answer format is described in :mod:`dem_edu.grading.testing`. Lessons without a check
 module are skipped; the grader's own fixture lesson "00" is tested the same way in
@@ -22,7 +24,12 @@ import pytest
 
 from dem_edu.grading import grade_notebook, load_lesson, release
 from dem_edu.grading.notebook import NotebookError, read_notebook
-from dem_edu.grading.testing import has_checks, run_wrong_answer, wrong_answers
+from dem_edu.grading.testing import (
+    has_checks,
+    package_calling_answers,
+    run_wrong_answer,
+    wrong_answers,
+)
 
 ROOT = Path(__file__).resolve().parent.parent
 LESSONS_DIR = ROOT / "lessons"
@@ -46,6 +53,8 @@ GRADED = _graded_lessons()
 IDS = [lesson for _, lesson in GRADED]
 WRONG = [(path, lesson, wrong) for path, lesson in GRADED
          for wrong in wrong_answers(WRONG_DIR / lesson)]
+CALLS_PACKAGE = [(lesson, wrong) for _, lesson in GRADED
+                 for wrong in package_calling_answers(WRONG_DIR / lesson)]
 
 
 def _describe(checks) -> str:
@@ -110,3 +119,15 @@ def test_wrong_answer_is_caught(path, lesson, wrong):
     for name in wrong.fails:
         assert name in names, f"{wrong.path.name}: FAILS names an unknown check {name!r}"
         assert not names[name].passed, f"{wrong.path.name}: check {name!r} should fail"
+
+
+@pytest.mark.parametrize(("lesson", "wrong"), CALLS_PACKAGE,
+                         ids=[f"{w.exercise}:{w.path.stem}" for _, w in CALLS_PACKAGE])
+def test_package_calling_answer_scores_zero(lesson, wrong):
+    outcome, checks = run_wrong_answer(wrong)
+    assert outcome.cell_error is None, f"{wrong.path.name}: the cell fails: {outcome.cell_error}"
+    assert not outcome.values, (f"{wrong.path.name}: calls returned values although the package "
+                                f"functions are hidden: {sorted(outcome.values)}")
+    assert outcome.errors and all("not available while grading" in m
+                                  for m in outcome.errors.values()), outcome.errors
+    assert checks and all(c.points == 0 for c in checks), _describe(checks)

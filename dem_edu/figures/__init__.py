@@ -20,7 +20,8 @@ __all__ = ["Product", "all_products", "generate"]
 
 @dataclass(frozen=True)
 class Product:
-    """One file in ``figures/``: its ``name`` (with extension), how to ``make`` it, what it shows."""
+    """One file in ``figures/``: its ``name`` (with extension), how to ``make`` it, what it
+    shows."""
 
     name: str
     make: Callable[[bool], object]

@@ -59,7 +59,8 @@ def _limits() -> None:
 
 
 def _hide(dotted: str, exercise_id: str) -> None:
-    """Replace ``module.attr`` by a stub that raises, in every loaded module that holds it."""
+    """Replace ``module.attr`` by a stub that raises, in every loaded module that holds it,
+    and in the dicts those modules hold (a dispatch table such as ``integrate._STEPS``)."""
     module_name, _, attr = dotted.rpartition(".")
     module = importlib.import_module(module_name)
     original = getattr(module, attr)
@@ -76,6 +77,10 @@ def _hide(dotted: str, exercise_id: str) -> None:
         for key, value in list(namespace.items()):
             if value is original:
                 namespace[key] = hidden
+            elif type(value) is dict:
+                for k, v in list(value.items()):
+                    if v is original:
+                        value[k] = hidden
 
 
 def _describe(exc: BaseException) -> str:

@@ -3,8 +3,11 @@
 A wrong answer is a file ``tests/wrong_answers/NN/<name>.py``: a whole replacement exercise
 cell (a valid Python module with its imports and the wrong function) with a top-level
 ``EXERCISE = "NN.short_name"``; optionally a top-level ``FAILS = ["check_name", ...]`` names
-checks that must fail. :func:`grade_replaced` puts it in place of the exercise cell of
-the instructor notebook and grades that exercise only.
+checks that must fail. Answers that only call the package's own implementation of the graded
+idea go in ``tests/wrong_answers/NN/calls_package/`` (:func:`package_calling_answers`): every
+call must fail on the hidden function and the exercise score zero. :func:`grade_replaced` puts
+a wrong answer in place of the exercise cell of the instructor notebook and grades that
+exercise only.
 """
 
 from __future__ import annotations
@@ -27,8 +30,8 @@ from dem_edu.grading.notebook import (
 from dem_edu.grading.registry import _REGISTERED, load_lesson
 from dem_edu.grading.sandbox import RunOutcome, run_calls
 
-__all__ = ["WrongAnswer", "grade_replaced", "has_checks", "read_wrong_answer", "run_wrong_answer",
-           "wrong_answers"]
+__all__ = ["WrongAnswer", "grade_replaced", "has_checks", "package_calling_answers",
+           "read_wrong_answer", "run_wrong_answer", "wrong_answers"]
 
 
 @dataclass(frozen=True)
@@ -73,6 +76,13 @@ def wrong_answers(folder: str | os.PathLike) -> list[WrongAnswer]:
     """Every wrong answer in ``folder`` (``*.py``, sorted by name)."""
     folder = Path(folder)
     return [read_wrong_answer(p) for p in sorted(folder.glob("*.py"))] if folder.is_dir() else []
+
+
+def package_calling_answers(folder: str | os.PathLike) -> list[WrongAnswer]:
+    """The answers in ``folder/calls_package/``: submissions that only call the package's own
+    implementation of the graded idea. Hiding must make every one of their calls fail and score
+    zero (run without hiding, they would score full marks)."""
+    return wrong_answers(Path(folder) / "calls_package")
 
 
 def has_checks(lesson: str) -> bool:
