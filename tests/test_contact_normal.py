@@ -61,11 +61,14 @@ def collide(law, *, m_i=2e-3, m_j=3e-3, a_i=1e-3, a_j=1.5e-3, speed=0.5, dt, t_c
     x0 = np.array([[a_i + a_j + gap], [0.0]])
     v0 = np.array([[-speed * m_j / (m_i + m_j)], [speed * m_i / (m_i + m_j)]])
     masses = np.array([[m_i], [m_j]])
+    memory = {"history": law.initial_history(1)}  # updated once per step (one evaluation)
 
     def accel(x, v, t):
         g = pair_geometry(x[:1], x[1:], v[:1], v[1:], a_i, a_j)
-        f = law.force(g.delta, g.delta_dot, R_star=R_star, m_star=m_star).f
-        force = f[:, None] * g.n
+        res = law.force(g.delta, g.delta_dot, R_star=R_star, m_star=m_star,
+                        history=memory["history"])
+        memory["history"] = res.history
+        force = res.f[:, None] * g.n
         return np.concatenate([force, -force]) / masses
 
     n_steps = int(math.ceil(2.0 * t_c_guess / dt)) + 2
@@ -344,6 +347,31 @@ def test_reversal_on_the_attractive_branch_is_continuous():
     assert tr.history[400] == pytest.approx(m, rel=1e-9)
     # reloading from (d_a, -kc d_a) leaves along the k2(m) line: no jump in force
     assert tr.f[401] - tr.f[400] == pytest.approx(k2_of(m) * 1e-10, rel=1e-3)
+
+
+def test_plastic_impact_restitution_is_sqrt_k1_over_k2():
+    """Luding's elasto-plastic impact (kc = 0, γ = 0), stepped with velocity Verlet.
+
+    Loading on k1 stores m* v²/2 = k1 δ_max²/2; unloading on k2 returns
+    k2 (δ_max - δ0)²/2 = (k1 δ_max)²/(2 k2), so e² = k1/k2 with k2 = k2(δ_max) (Luding 2008).
+    Duration of δ > 0: a quarter period on k1, a quarter period on k2, then free flight over
+    δ0 = (1 - k1/k2) δ_max at speed e v.
+    """
+    k1, kp, phi = 1.0e4, 5.0e4, 0.2
+    law = LudingNormal(k1=k1, kp=kp, kc=0.0, phi_f=phi)
+    v, R_star = 0.5, 6e-4
+    dmax = v * math.sqrt(M_STAR / k1)
+    d_star = kp / (kp - k1) * phi * 2 * R_star
+    assert dmax < d_star
+    k2 = k1 + (kp - k1) * dmax / d_star
+    e = math.sqrt(k1 / k2)
+    t_c = 0.5 * math.pi * (math.sqrt(M_STAR / k1) + math.sqrt(M_STAR / k2)) + (
+        (1 - k1 / k2) * dmax / (e * v))
+    r = collide(law, dt=t_c / 2000, t_c_guess=t_c, speed=v)
+    assert r["delta_max"] == pytest.approx(dmax, rel=1e-4)
+    assert r["e"] == pytest.approx(e, rel=2e-3)
+    assert r["t_c"] == pytest.approx(t_c, rel=2e-3)
+    assert r["p1"] == pytest.approx(r["p0"], abs=1e-15)
 
 
 def test_closed_loop_dissipates_the_polygon_area():

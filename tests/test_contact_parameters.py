@@ -147,6 +147,18 @@ def test_linear_from_stiffness(clip):
     assert e_meas == pytest.approx(e, rel=1e-7) and t_meas == pytest.approx(p.t_c, rel=1e-7)
 
 
+def test_linear_collision_largest_overlap_per_speed():
+    # undamped: δ = (v/ω0) sin ω0 t, δ_max/v = 1/ω0; damped: by the independent integration
+    k, m = 1e4, 1e-3
+    assert linear_collision(k, 0.0, m).delta_max_per_speed == pytest.approx(math.sqrt(m / k))
+    p = linear_from_restitution(0.3, 1e-3, m)
+    sol = solve_ivp(lambda t, y: [y[1], -(p.k * y[0] + p.gamma * y[1]) / m], (0, 1e-3), [0, 1],
+                    method="DOP853", rtol=1e-12, atol=1e-16, dense_output=True)
+    ts = np.linspace(0, 1e-3, 20001)
+    assert linear_collision(p.k, p.gamma, m).delta_max_per_speed == pytest.approx(
+        sol.sol(ts)[0].max(), rel=1e-7)
+
+
 def test_linear_bad_input():
     with pytest.raises(ValueError, match=r"^e = 0 is not allowed: it must lie in \(0, 1\]"):
         linear_from_restitution(0, 1e-3, 1e-3)
