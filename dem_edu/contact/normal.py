@@ -90,6 +90,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -97,6 +98,7 @@ from dem_edu.errors import require_choice, require_int, require_positive, requir
 
 __all__ = [
     "CLIP_CHOICES",
+    "NormalLaw",
     "NormalForce",
     "LinearNormal",
     "HertzNormal",
@@ -137,6 +139,21 @@ class NormalForce:
     def delta_max(self) -> np.ndarray | None:
         """Luding's memory δ_max (M,) [m] after this evaluation (``None`` without memory)."""
         return self.history
+
+
+class NormalLaw(Protocol):
+    """What a contact model needs from a normal part (each law below satisfies it).
+
+    ``has_history`` tells whether the law keeps per-contact state; ``initial_history(m)``
+    gives the state of ``m`` new contacts (``None`` for none); ``force`` is pure and
+    vectorised over contacts and returns the force and the updated state.
+    """
+
+    has_history: bool
+
+    def force(self, delta, delta_dot, *, R_star, m_star, history) -> NormalForce: ...
+
+    def initial_history(self, m: int) -> np.ndarray | None: ...
 
 
 def _arrays(delta, delta_dot):
@@ -267,7 +284,8 @@ class LudingNormal:
     ``k1`` loading stiffness [N/m] > 0; ``kp`` largest un/reloading stiffness [N/m] >= k1
     (kp = k1: elastic); ``kc`` adhesion stiffness [N/m] >= 0; ``phi_f`` plastic flow-limit
     overlap as a fraction of 2R* [-] in [0, 1]; ``gamma`` dashpot [N s/m] >= 0. Per-contact
-    history: δ_max [m], starting at 0. Rules in the module docstring.
+    history: δ_max [m], starting at 0. Rules in the module docstring. Its stiffest line is kp:
+    time steps from :func:`dem_edu.contact.parameters.linear_time_step` with k = kp.
     """
 
     k1: float
