@@ -590,7 +590,7 @@ def _critical(method: str, omega: float) -> tuple[float, float, str]:
     limit = STABILITY_LIMITS[require_choice("method", method, METHODS)]
     if limit == 0.0:
         return 0.0, limit, f"{method} is unstable at every Δt (growth sqrt(1 + (ω0Δt)²) per step)"
-    return limit / omega, limit, f"Δt_crit = {limit:g}/ω0 = {limit / omega:.6g} s ({method})"
+    return limit / omega, limit, f"Δt_crit = {limit:g}/ω = {limit / omega:.6g} s ({method})"
 
 
 def linear_time_step(k: float, m_star: float, gamma: float = 0.0, *,
