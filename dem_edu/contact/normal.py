@@ -40,15 +40,17 @@ Hertz damping: the Tsuji form, with e(α) from the collision itself
 ------------------------------------------------------------------
 With damping :math:`\alpha\sqrt{m^*K}\,\delta^{1/4}\dot\delta`, scaling δ by the Hertz overlap
 and t by the Hertz time turns the collision into :math:`X'' = -X^{3/2} - \alpha X^{1/4} X'`,
-X(0) = 0, X'(0) = 1: the restitution depends on α alone, not on the impact speed (as measured
-for real spheres at moderate speeds, and unlike a constant dashpot, whose e falls with speed).
+X(0) = 0, X'(0) = 1: the restitution depends on α alone, not on the impact speed (one e
+given, one e at every speed; a constant dashpot γ on a Hertz spring gives an e that changes
+with speed).
 Without clipping, the common closed form (LAMMPS ``damping coeff_restitution`` with hertz,
 EDEM's Hertz-Mindlin) :math:`\alpha = -\sqrt5\,\ln e/\sqrt{\ln^2 e + \pi^2}` gives the
 requested e: an accurate ODE solve of the scaled collision reproduces e to 1e-9 for
 e from 0.05 to 0.99, and the tests measure it again with velocity Verlet. With the attractive
 end clipped the same α gives a larger e (0.550 for a requested 0.5, 0.253 for 0.1), which is
-the disagreement between sources noted in the reference; then α is found by solving the scaled
-collision with the clip and a bracketed root find
+why sources disagree (Yade's Chung-Ooi scripts call the closed form inexact when attraction is
+suppressed, and use a fit by Thornton, Cummins & Cleary 2013); then α is found by solving the
+scaled collision with the clip and a bracketed root find
 (:func:`dem_edu.contact.parameters.hertz_alpha_from_restitution`).
 
 Luding's law, as implemented
