@@ -36,7 +36,6 @@ is then a "hat" of half-width Δx. Refining Δx with the seed's rule (centre poi
 from __future__ import annotations
 
 import math
-import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -49,6 +48,7 @@ from dem_edu.errors import (
     require_positive,
 )
 from dem_edu.fd.stencils import central_second_difference
+from dem_edu.timing import median_time
 
 __all__ = [
     "ALPHA_MAX",
@@ -435,14 +435,11 @@ def work_precision(dxs=(1.0, 1 / 2, 1 / 4, 1 / 8), alphas=(0.1, 0.25, 0.45), *,
             dt_target = a * dx**2 / SEED.kappa
             nt = math.ceil(t_final / dt_target - 1e-9)
             dt = t_final / nt
-            times = []
-            for _ in range(repeats):
-                start = time.perf_counter()
-                run = ftcs(dt=dt, dx=dx, nt=nt, width=width)
-                times.append(time.perf_counter() - start)
+            run, seconds = median_time(lambda dt=dt, dx=dx, nt=nt: ftcs(dt=dt, dx=dx, nt=nt,
+                                                                        width=width), repeats)
             exact = analytical(run.x, [t_final], x0, T0)[0]
             err = float(np.max(np.abs(run.T[-1] - exact)))
-            rows.append((dx, dt, run.alpha, err, nt * (run.x.size - 2), float(np.median(times))))
+            rows.append((dx, dt, run.alpha, err, nt * (run.x.size - 2), seconds))
     cols = [np.array(c) for c in zip(*rows, strict=True)]
     return WorkPrecision(dx=cols[0], dt=cols[1], alpha=cols[2], error=cols[3],
                          updates=cols[4].astype(int), seconds=cols[5], t_final=t_final,

@@ -52,7 +52,6 @@ True
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -66,6 +65,8 @@ from dem_edu.errors import (
     require_int,
     require_positive,
 )
+from dem_edu.fd.convergence import observed_order
+from dem_edu.timing import median_time
 
 __all__ = [
     "METHODS",
@@ -530,15 +531,11 @@ def oscillator_error_vs_cost(methods: tuple[str, ...] = METHODS,
     error, evals, wall = np.empty(shape), np.empty(shape, dtype=int), np.empty(shape)
     for i, m in enumerate(methods):
         for j, n in enumerate(counts):
-            times = []
-            for _ in range(repeats):
-                start = time.perf_counter()
-                traj = integrate(accel, 1.0, 0.0, period / int(n), int(n), m, omega0=omega0)
-                times.append(time.perf_counter() - start)
+            traj, wall[i, j] = median_time(
+                lambda m=m, n=int(n): integrate(accel, 1.0, 0.0, period / n, n, m, omega0=omega0),
+                repeats)
             error[i, j] = np.max(np.abs(traj.x - np.cos(omega0 * traj.t)))
             evals[i, j] = traj.n_evals
-            wall[i, j] = float(np.median(times))
-    log_dt = np.log(period / counts)
-    order = np.array([np.polyfit(log_dt, np.log(row), 1)[0] for row in error])
+    order = np.array([observed_order(period / counts, row).order for row in error])
     return OscillatorCost(methods=methods, omega0=omega0, n_per_period=counts, error=error,
                           n_evals=evals, wall_time=wall, order=order)

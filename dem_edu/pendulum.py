@@ -33,7 +33,6 @@ from __future__ import annotations
 import csv
 import io
 import math
-import time
 from dataclasses import dataclass
 from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
 from importlib import resources
@@ -43,6 +42,8 @@ from scipy import special
 
 from dem_edu import integrate as _integrate
 from dem_edu.errors import require_choice, require_int, require_positive, require_range
+from dem_edu.fd.convergence import observed_order
+from dem_edu.timing import median_time
 
 __all__ = [
     "SEED_THETA0", "SEED_G", "SEED_L", "SEED_M", "PRINTED_DTS", "VERDICTS",
@@ -548,20 +549,17 @@ def work_precision(methods=_integrate.METHODS, n_per_period=N_PER_PERIOD, *,
     for method in methods:
         errors, evals, walls, numbers = [], [], [], []
         for n in counts:
-            times = []
-            for _ in range(repeats):
-                start = time.perf_counter()
-                run = simulate(T / int(n), int(n), method, theta0=theta0, g=g, L=L)
-                times.append(time.perf_counter() - start)
+            run, seconds = median_time(
+                lambda n=int(n), method=method: simulate(T / n, n, method, theta0=theta0, g=g,
+                                                         L=L), repeats)
             errors.append(_max_error(run))
             evals.append(run.n_evals)
-            walls.append(float(np.median(times)))
+            walls.append(seconds)
             numbers.append(run.stability_number)
         dt = T / counts
         error = np.array(errors)
         good = error > 0
-        order = float(np.polyfit(np.log(dt[good]), np.log(error[good]), 1)[0]) \
-            if good.sum() >= 2 else float("nan")
+        order = observed_order(dt[good], error[good]).order if good.sum() >= 2 else float("nan")
         curves.append(ErrorCurve(method=method, n_steps=counts.copy(), dt=dt, error=error,
                                  n_evals=np.array(evals), wall_time=np.array(walls),
                                  stability_number=np.array(numbers), observed_order=order))

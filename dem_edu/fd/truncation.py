@@ -33,6 +33,7 @@ import numpy as np
 import sympy as sp
 
 from dem_edu.errors import require_choice, require_finite, require_int
+from dem_edu.fd.convergence import ObservedOrder, observed_order
 from dem_edu.fd.stencils import FIRST_DERIVATIVE_SCHEMES, STENCILS, derivative, second_derivative
 
 __all__ = [
@@ -75,17 +76,6 @@ class TruncationError:
     derivative_order: int
     leading_term: sp.Expr
     series: sp.Expr
-
-
-@dataclass(frozen=True)
-class ObservedOrder:
-    r"""Fit :math:`|e| \approx C h^p`: ``order`` p and ``coefficient`` C [unit of e / h^p]
-    from a least-squares line through :math:`(\log h, \log|e|)`; ``local`` the slopes between
-    neighbouring h, shape ``(n-1,)``."""
-
-    order: float
-    coefficient: float
-    local: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -158,33 +148,6 @@ def truncation_error(scheme: str, terms: int = 4) -> TruncationError:
     series = sp.Add(*[poly.coeff_monomial(h_sym**k) * h_sym**k for k in powers
                       if k < p + terms])
     return TruncationError(scheme, int(p), C, q, C * h_sym**p * der, series)
-
-
-def observed_order(h, error) -> ObservedOrder:
-    r"""Observed order p from :math:`\log|e| = \log C + p \log h` (least squares).
-
-    ``h`` shape ``(n,)`` steps [unit of x], ``error`` shape ``(n,)`` errors (sign ignored),
-    n >= 2, all non-zero and finite. Returns :class:`ObservedOrder`.
-
-    >>> round(observed_order([0.1, 0.05, 0.025], [0.02, 0.005, 0.00125]).order, 12)
-    2.0
-    """
-    h = np.asarray(h, dtype=float)
-    e = np.abs(np.asarray(error, dtype=float))
-    if h.ndim != 1 or h.size < 2 or e.shape != h.shape:
-        raise ValueError(f"h of shape {h.shape} and error of shape {e.shape} are not allowed: "
-                         "both must be 1-D of the same length >= 2")
-    if not np.all(np.isfinite(h) & (h > 0)):
-        raise ValueError(f"h = {h!r} is not allowed: every step must be a finite number > 0")
-    if not np.all(np.isfinite(e) & (e > 0)):
-        raise ValueError(f"error = {error!r} is not allowed: every error must be finite and "
-                         "non-zero (a zero error has no logarithm)")
-    if np.unique(h).size < 2:
-        raise ValueError("h is not allowed: it needs at least two different steps")
-    lh, le = np.log(h), np.log(e)
-    p, logC = np.polyfit(lh, le, 1)
-    local = np.diff(le) / np.diff(lh)
-    return ObservedOrder(float(p), float(np.exp(logC)), local)
 
 
 def _smooth(function: str):

@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from dem_edu.fd import convergence
 from dem_edu.grading.codec import CodecError, encode
 
 __all__ = ["Call", "CallFailed", "Check", "CheckResult", "Exercise", "Results", "as_array",
@@ -273,15 +274,14 @@ def as_tuple(value, n: int, what: str = "the returned value") -> tuple:
 
 
 def observed_order(h: Sequence[float], error: Sequence[float]) -> float:
-    """Observed order p of ``error ≈ C h^p``: the least-squares slope of log|error| on log h.
+    """Observed order p of ``error ≈ C h^p``: the least-squares slope of log|error| on log h
+    (:func:`dem_edu.fd.convergence.observed_order`); a zero, NaN or infinite error, which has
+    no order, fails the check with that message.
 
     >>> round(observed_order([0.1, 0.05, 0.025], [0.01, 0.0025, 0.000625]), 6)
     2.0
     """
-    h = np.asarray(h, dtype=float)
-    e = np.abs(np.asarray(error, dtype=float))
-    if h.shape != e.shape or h.size < 2 or np.any(h <= 0):
-        raise ValueError("observed_order needs at least two positive h and as many errors")
+    e = np.asarray(error, dtype=float)
     if np.any(e == 0) or not np.all(np.isfinite(e)):
         raise AssertionError("an error is zero, NaN or inf: no order can be measured")
-    return float(np.polyfit(np.log(h), np.log(e), 1)[0])
+    return convergence.observed_order(h, e).order

@@ -245,7 +245,7 @@ def _least_squares(r):
 ORDER = Exercise(
     "01.observed_order",
     calls={name: Call(H_ORDER[name], ERRORS[name]) for name in H_ORDER},
-    hidden=["dem_edu.fd.truncation.observed_order"],
+    hidden=["dem_edu.fd.truncation.observed_order", "dem_edu.fd.convergence.observed_order"],
     checks=[
         Check("exact_power_law", 2, _exact_power,
               "the order is the slope of log|error| against log h"),
