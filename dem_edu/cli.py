@@ -34,49 +34,14 @@ class _Parser(argparse.ArgumentParser):
 
 # -- tables ------------------------------------------------------------------------------------
 
-def _fmt(value: float, decimals: int = 4) -> str:
-    text = f"{value:.{decimals}f}"
-    return "0." + "0" * decimals if text.lstrip("-").strip("0.") == "" else text
-
-
-def _fmt_time(t: float) -> str:
-    return format(round(float(t), 10), "g")
-
-
-def _render(header: list[str], rows: list[list[str]], fmt: str) -> str:
-    if fmt == "csv":
-        return "\n".join(",".join(r) for r in [header, *rows]) + "\n"
-    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(header)]
-
-    def line(cells):
-        return "| " + " | ".join(c.rjust(w) for c, w in zip(cells, widths, strict=True)) + " |"
-
-    sep = "| " + " | ".join("-" * max(w - 1, 2) + ":" for w in widths) + " |"
-    return "\n".join([line(header), sep, *(line(r) for r in rows)]) + "\n"
-
-
-def _tables_pendulum(args) -> str:
-    from dem_edu import pendulum
-
-    table = pendulum.seed_table(dt=args.dt, rows=args.rows)
-    rows = [[_fmt_time(t), _fmt(th), _fmt(om), _fmt(al)]
-            for t, th, om, al in zip(table.t, table.theta, table.omega, table.alpha,
-                                     strict=True)]
-    return _render(["t", "theta", "omega", "alpha"], rows, args.format)
-
-
-def _tables_heat(args) -> str:
-    from dem_edu import heat
-
-    table = heat.seed_table(dt=args.dt, dx=args.dx, levels=args.levels,
-                            allow_unstable=args.allow_unstable)
-    header = ["k", *(f"n={n}" for n in table.n)]
-    rows = [[str(k), *(_fmt(v) for v in table.T[i])] for i, k in enumerate(table.k)]
-    return _render(header, rows, args.format)
-
-
 def _cmd_tables(args) -> int:
-    text = _tables_pendulum(args) if args.which == "pendulum" else _tables_heat(args)
+    from dem_edu import tables
+
+    if args.which == "pendulum":
+        text = tables.pendulum_table(dt=args.dt, rows=args.rows, fmt=args.format)
+    else:
+        text = tables.heat_table(dt=args.dt, dx=args.dx, levels=args.levels,
+                                 allow_unstable=args.allow_unstable, fmt=args.format)
     sys.stdout.write(text)
     return 0
 

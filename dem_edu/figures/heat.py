@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from dem_edu import heat
+from dem_edu import heat, tables
 from dem_edu.fd.stability import amplification_factor, ftcs_grid_modes
 from dem_edu.figures import Product
 from dem_edu.plotting import new_figure, work_precision_axes
@@ -136,11 +136,7 @@ def work_precision_figure(fast: bool = False):
 
 def table_csv(fast: bool = False) -> str:
     """The seed's table (k = 1..6, n = 1..7) as CSV with 4 decimals."""
-    tab = heat.seed_table()
-    lines = [",".join(["k", *(f"n={n}" for n in tab.n)])]
-    for k, row in zip(tab.k, tab.T, strict=True):
-        lines.append(",".join([str(k), *(f"{v:.4f}" for v in row)]))
-    return "\n".join(lines) + "\n"
+    return tables.heat_table()
 
 
 PRODUCTS = [

@@ -11,7 +11,7 @@ import math
 import numpy as np
 from matplotlib.figure import Figure
 
-from dem_edu import pendulum
+from dem_edu import pendulum, tables
 from dem_edu.errors import require_positive
 from dem_edu.figures import Product
 from dem_edu.figures.integrators import LABELS
@@ -109,18 +109,9 @@ def energy_growth_figure(runs) -> Figure:
     return fig
 
 
-def _fmt(x: float) -> str:
-    text = f"{x:.4f}"
-    return "0.0000" if text == "-0.0000" else text
-
-
 def table_csv(dt: float = 0.01, rows: int = 10) -> str:
     """The seed's table computed at Δt = ``dt`` [s]: header ``t,theta,omega,alpha``, 4 decimals."""
-    table = pendulum.seed_table(dt=dt, rows=rows)
-    lines = ["t,theta,omega,alpha"]
-    for t, th, om, al in zip(table.t, table.theta, table.omega, table.alpha, strict=True):
-        lines.append(f"{round(float(t), 12):g},{_fmt(th)},{_fmt(om)},{_fmt(al)}")
-    return "\n".join(lines) + "\n"
+    return tables.pendulum_table(dt=dt, rows=rows)
 
 
 def comparison_markdown(cmp: pendulum.TableComparison, *, only_disagreements: bool = False) -> str:

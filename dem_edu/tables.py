@@ -1,0 +1,68 @@
+"""The seed's hand-calculation tables, computed and rendered as CSV or Markdown.
+
+One renderer for the command line (``dem-edu tables``), the main job (``figures/*.csv``) and
+the lessons. Values carry 4 decimals, as the seed prints them; the time column is printed as
+the step makes it (``0.01``, not ``0.0100``).
+
+>>> print(heat_table(levels=2), end="")
+k,n=1,n=2
+1,20.0000,20.0000
+2,20.0000,20.0000
+3,20.0000,20.0000
+4,20.0000,20.0000
+5,20.0000,24.0000
+6,100.0000,92.0000
+"""
+
+from __future__ import annotations
+
+from dem_edu.errors import require_choice
+
+__all__ = ["FORMATS", "heat_table", "pendulum_table", "render"]
+
+FORMATS = ("csv", "markdown")
+
+
+def _fmt(value: float, decimals: int = 4) -> str:
+    text = f"{value:.{decimals}f}"
+    return "0." + "0" * decimals if text.lstrip("-").strip("0.") == "" else text   # no -0.0000
+
+
+def _fmt_time(t: float) -> str:
+    return format(round(float(t), 10), "g")
+
+
+def render(header: list[str], rows: list[list[str]], fmt: str = "csv") -> str:
+    """``header`` and ``rows`` of cell strings as CSV or a right-aligned Markdown table."""
+    require_choice("format", fmt, FORMATS)
+    if fmt == "csv":
+        return "\n".join(",".join(r) for r in [header, *rows]) + "\n"
+    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(header)]
+
+    def line(cells):
+        return "| " + " | ".join(c.rjust(w) for c, w in zip(cells, widths, strict=True)) + " |"
+
+    sep = "| " + " | ".join("-" * max(w - 1, 2) + ":" for w in widths) + " |"
+    return "\n".join([line(header), sep, *(line(r) for r in rows)]) + "\n"
+
+
+def pendulum_table(dt: float = 0.01, rows: int = 10, fmt: str = "csv") -> str:
+    """The seed's pendulum table by its scheme, eqs. (5)-(7): ``t,theta,omega,alpha``."""
+    from dem_edu import pendulum
+
+    table = pendulum.seed_table(dt=dt, rows=rows)
+    cells = [[_fmt_time(t), _fmt(th), _fmt(om), _fmt(al)]
+             for t, th, om, al in zip(table.t, table.theta, table.omega, table.alpha,
+                                      strict=True)]
+    return render(["t", "theta", "omega", "alpha"], cells, fmt)
+
+
+def heat_table(dt: float = 50.0, dx: float = 1.0, levels: int = 7, *,
+               allow_unstable: bool = False, fmt: str = "csv") -> str:
+    """The seed's heat-bar table by FTCS: rows k = 1..centre, columns n = 1..levels."""
+    from dem_edu import heat
+
+    table = heat.seed_table(dt=dt, dx=dx, levels=levels, allow_unstable=allow_unstable)
+    header = ["k", *(f"n={n}" for n in table.n)]
+    cells = [[str(k), *(_fmt(v) for v in table.T[i])] for i, k in enumerate(table.k)]
+    return render(header, cells, fmt)
