@@ -31,6 +31,8 @@ Modules
   adhesive elasto-plastic law with memory) as parameter dataclasses, each with a pure,
   vectorised ``force(delta, delta_dot, ...)`` returning the force and the updated per-contact
   history; and the force-overlap tracer for prescribed overlap paths.
+* :mod:`dem_edu.contact.model` -- the contact model composed of a normal law and the optional
+  parts a scene names (tangential, rolling, torsion, cohesion), and the contact kinematics.
 * :mod:`dem_edu.contact.parameters` -- physical parameters in (restitution, contact time,
   Young's modulus, Poisson's ratio, density, radius), stiffness, damping, contact time and the
   critical and recommended Δt out, each with its derivation.
@@ -214,3 +216,27 @@ def wall_geometry(r, v, a, point, normal, v_wall=None) -> ContactGeometry:
     return ContactGeometry(n=np.broadcast_to(nw, r.shape).copy(),
                            delta=np.broadcast_to(delta, distance.shape).copy(),
                            delta_dot=-((v - vw) @ nw), distance=distance)
+
+
+# The composition imports pair_geometry/wall_geometry from this module, so it comes last.
+from dem_edu.contact.model import (  # noqa: E402
+    ContactForces,
+    ContactModel,
+    ContactState,
+    Kinematics,
+    PartResult,
+    coulomb_load,
+    kinematics,
+    wall_kinematics,
+)
+
+__all__ += [
+    "ContactForces",
+    "ContactModel",
+    "ContactState",
+    "Kinematics",
+    "PartResult",
+    "coulomb_load",
+    "kinematics",
+    "wall_kinematics",
+]
