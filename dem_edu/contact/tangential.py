@@ -1,0 +1,308 @@
+r"""Tangential friction, rolling and torsion resistance: one spring-slider, three degrees of
+freedom (seed, "Tangential forces", "Sliding/stick-slip model" and its two "Summary" slides;
+Luding, Granular Matter 10 (2008) 235, §2.3-2.5).
+
+The spring-slider (:func:`spring_slider`), per contact and per time step
+------------------------------------------------------------------------
+A spring :math:`\xi` [m] (the history of the contact) is stretched by the relative velocity u
+[m/s] of its degree of freedom and held by a Coulomb slider of static coefficient
+:math:`\mu_s` and dynamic coefficient :math:`\mu_d \le \mu_s`:
+
+1. **Project** the previous spring into the current tangent plane (seed: :math:`\xi = \xi' -
+   n(n\cdot\xi')`), so that a contact whose normal turns carries its spring along; then
+   stretch it, :math:`\xi \leftarrow \xi + u\,\Delta t`.
+2. **Test force** :math:`f_0 = -k\,\xi - \gamma\,u` [N].
+3. **Stick** if :math:`|f_0| \le \mu_s F` (F the normal load, below): :math:`f = f_0`.
+   **Slip** otherwise: :math:`f = \mu_d F\,f_0/|f_0|`, and the spring is **reset** to the
+   length that gives this force, :math:`\xi = -(f + \gamma u)/k`, so that
+   :math:`-k\xi - \gamma u = f` holds after the step as well.
+4. :math:`k = 0` is the viscous-only slider: :math:`f_0 = -\gamma u`, capped the same way; the
+   spring is then kept at 0 (it carries no force).
+
+Rolling and torsion reuse it with their own velocities, lengths and parameters (the seed's
+"will be used like in the friction law"), and produce torques only:
+
+* rolling (:func:`rolling_velocity`): :math:`v_r = -L\,n\times(\omega_i - \omega_j)`, spring in
+  the tangent plane, pseudo-force :math:`f_r`, torque :math:`T = L\,n\times f_r` (+T on i, -T on
+  j: no net force, no net torque on the pair);
+* torsion (:func:`torsion_velocity`): :math:`v_o = L\,[n\cdot(\omega_i - \omega_j)]\,n`, spring
+  kept along n (``mode="normal"``: :math:`\xi \leftarrow [(\xi + v_o\Delta t)\cdot n]\,n`),
+  torque :math:`T = L\,f_o` (+ on i, - on j).
+
+The tangential force itself is a force: +f_t on i, -f_t on j, and its torques are
+:math:`-a'_i\,n\times f_t` on i and :math:`-a'_j\,n\times f_t` on j (the same sign on both:
+the contact point sits at :math:`-a'_i n` from i and :math:`+a'_j n` from j, with
+:math:`a'_k = a_k - \delta/2`; contact_laws.md §2.1, MercuryDPM and LAMMPS agree). The contact
+model adds these lever-arm torques for every part's force
+(:meth:`dem_edu.contact.model.ContactModel.forces`), so :meth:`TangentialFriction.apply`
+returns the force only; rolling and torsion return their couples.
+
+Choices where the sources disagree (and why)
+--------------------------------------------
+* **Projection without rescaling.** LAMMPS (and Luding's eq. 17 as LAMMPS quotes it) rescales
+  the projected spring back to :math:`|\xi'|`; MercuryDPM's sphere-sphere path adds a
+  first-order rotation term instead. We use the seed's plain projection
+  :math:`\xi' - n(n\cdot\xi')`: it is the seed's equation, it needs no division by
+  :math:`|\xi' - n(n\cdot\xi')|` (undefined when the old spring lies along the new normal), and
+  the length it loses is :math:`|\xi|(1 - \cos\theta) \approx |\xi|\theta^2/2` for a normal that
+  turns by θ = |ω_rel|Δt in one step, second order in Δt, below the scheme's own error.
+* **Damping sign in the reset.** The reset :math:`\xi = -(f + \gamma u)/k` is the one that
+  makes the next test force continuous with the force just applied (:math:`-k\xi - \gamma u =
+  f`); LAMMPS's documentation prints the damping term with either sign across versions, its
+  source agrees with this form.
+* **The lengths L of rolling and torsion: L = R* = a_i a_j/(a_i + a_j)** (LAMMPS ``rolling
+  sds``), not MercuryDPM's 2R*. With L = R* a sphere rolling on a flat wall (R* = a) has
+  :math:`v_r = -a\,n\times\omega`, which is exactly its centre's velocity when it rolls without
+  slipping: the rolling spring measures the distance rolled, and the largest rolling torque
+  :math:`L\mu_r F = \mu_r F a` is the textbook definition of a rolling-resistance coefficient
+  (torque = μ_r N a). The torque scales as L²k_r, so MercuryDPM's k_r must be divided by 4 to
+  give the same contact. Torsion uses the same L for the same reason (largest twisting torque
+  μ_o F R*).
+* **The normal load F** the Coulomb limit multiplies is passed in by the contact model
+  (:mod:`dem_edu.contact.model`): :math:`F = \max(f^n + k_c\delta, 0)`, Luding's and the
+  seed's adhesive modification :math:`f^s_c = \mu_s(f^n + k_c\delta)`; separately added
+  cohesion (liquid bridges) does not enter it (MercuryDPM's order normal -> friction ->
+  adhesion). This module takes F as given and only requires F >= 0.
+
+Slips in the seed
+-----------------
+* The test force is printed :math:`f^t_o = -k_t\xi + \gamma_t v_t`: with + the dashpot would
+  push along the sliding velocity and feed energy in. It must be :math:`-\gamma_t v_t`
+  (Luding 2008; MercuryDPM; LAMMPS's source).
+* The stick test is printed :math:`f^t_o \le f^s_c`, a vector against a scalar: it is
+  :math:`|f^t_o| \le f^s_c`.
+* For the adhesive contact the sliding force is printed :math:`f^t = f^d_c + k_c\delta`; the
+  adhesion enters the load, not the force: :math:`f^t = \mu_d(f^n + k_c\delta)`.
+* The friction parameters are listed as :math:`\phi = u_s/u_d`; Luding's ratio is
+  :math:`\phi_d = \mu_d/\mu_s \le 1` (the dynamic limit is :math:`\phi_d` times the static one).
+  This package takes μ_s and μ_d directly.
+* Rolling is given ":math:`\phi_r = \phi_d`" and torsion ":math:`\phi_r = \phi_o`"; the second
+  is a copy slip for :math:`\phi_o = \phi_d` (torsion's own dynamic-to-static ratio). Here each
+  resistance has its own optional dynamic coefficient (default: equal to the static one).
+
+>>> import numpy as np
+>>> law = TangentialFriction(k=1000.0, gamma=0.0, mu_s=0.5)
+>>> n = np.array([[0.0, 0.0, 1.0]])
+>>> r = spring_slider(law, np.zeros((1, 3)), np.array([[1.0, 0.0, 0.0]]), np.array([10.0]),
+...                   1e-3, n=n)
+>>> float(r.f[0, 0]), bool(r.sliding[0])                # stick: f = -k u dt
+(-1.0, False)
+>>> r = spring_slider(law, np.zeros((1, 3)), np.array([[1.0, 0.0, 0.0]]), np.array([1.0]),
+...                   2e-3, n=n)
+>>> float(r.f[0, 0]), float(r.xi[0, 0]), bool(r.sliding[0])  # slip: |f| = mu_d F, reset
+(-0.5, 0.0005, True)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from dem_edu.errors import require_choice, require_positive, require_range
+
+__all__ = [
+    "MODES",
+    "SpringSlider",
+    "SliderResult",
+    "TangentialFriction",
+    "RollingResistance",
+    "TorsionResistance",
+    "spring_slider",
+    "rolling_velocity",
+    "torsion_velocity",
+]
+
+#: How the spring is kept: in the plane normal to n ("tangent": friction, rolling) or along n
+#: ("normal": torsion).
+MODES = ("tangent", "normal")
+
+
+@dataclass(frozen=True)
+class SpringSlider:
+    """A spring-dashpot-slider: stiffness ``k`` [N/m] >= 0, viscosity ``gamma`` [N s/m] >= 0,
+    static coefficient ``mu_s`` [-] >= 0, dynamic coefficient ``mu_d`` [-] with
+    0 <= mu_d <= mu_s (``None``: mu_d = mu_s).
+
+    For rolling and torsion the same numbers act on the pseudo-displacement L·(angle) [m], so
+    k, gamma keep their units and the torque is L times the pseudo-force.
+    """
+
+    k: float
+    gamma: float = 0.0
+    mu_s: float = 0.5
+    mu_d: float | None = None
+
+    has_history = True
+    mode = "tangent"
+
+    def __post_init__(self):
+        object.__setattr__(self, "k", require_range("k", self.k, 0.0, math.inf))
+        object.__setattr__(self, "gamma", require_range("gamma", self.gamma, 0.0, math.inf))
+        object.__setattr__(self, "mu_s", require_range("mu_s", self.mu_s, 0.0, math.inf))
+        mu_d = self.mu_s if self.mu_d is None else self.mu_d
+        mu_d = require_range("mu_d", mu_d, 0.0, math.inf)
+        if mu_d > self.mu_s:
+            raise ValueError(f"mu_d = {self.mu_d!r} is not allowed: the dynamic coefficient "
+                             f"must lie in [0, mu_s] = [0, {self.mu_s:g}] (mu_d <= mu_s)")
+        object.__setattr__(self, "mu_d", mu_d)
+
+    def initial_history(self, m: int) -> np.ndarray:
+        """The springs of ``m`` new contacts: zeros of shape (m, 3) [m]."""
+        return np.zeros((int(m), 3))
+
+
+@dataclass(frozen=True)
+class SliderResult:
+    """One step of :func:`spring_slider` for M contacts: ``f`` (M, 3) the (pseudo-)force [N],
+    ``xi`` (M, 3) the updated spring [m], ``sliding`` (M,) bool (the slider slipped)."""
+
+    f: np.ndarray
+    xi: np.ndarray
+    sliding: np.ndarray
+
+
+def _vectors(name: str, value) -> np.ndarray:
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim == 1:
+        arr = arr[np.newaxis, :]
+    if arr.ndim != 2 or arr.shape[1] != 3:
+        raise ValueError(f"{name} has shape {np.shape(value)}: it must have shape (M, 3)")
+    return arr
+
+
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.einsum("md,md->m", a, b)
+
+
+def spring_slider(law: SpringSlider, xi, u, load, dt: float, *, n,
+                  mode: str = "tangent") -> SliderResult:
+    r"""ξ = ξ' - n(n·ξ') + u Δt; f_0 = -k ξ - γ u; f = f_0 if |f_0| <= μ_s F, else
+    f = μ_d F f_0/|f_0| with ξ = -(f + γu)/k (seed, "Sliding/stick-slip model", its "+γ_t v_t"
+    sign slip corrected; Luding 2008 eqs. 17-20). Steps in the module docstring.
+
+    Parameters
+    ----------
+    law : a :class:`SpringSlider` (k [N/m], gamma [N s/m], mu_s, mu_d [-]).
+    xi : (M, 3) the springs after the previous step [m].
+    u : (M, 3) the relative velocity of the degree of freedom [m/s] (tangential v_t, rolling
+        v_r, torsion v_o); in ``mode="tangent"`` it must lie in the tangent plane.
+    load : (M,) the normal load F >= 0 [N] that the Coulomb limit multiplies.
+    dt : time step Δt [s] > 0.
+    n : (M, 3) unit contact normal (j -> i) [-].
+    mode : ``"tangent"`` (project ξ into the plane normal to n) or ``"normal"`` (keep ξ along
+        n: ξ <- [(ξ + uΔt)·n] n, torsion).
+
+    Returns a :class:`SliderResult`. Vectorised: no loop over contacts.
+    """
+    require_choice("mode", mode, MODES)
+    dt = require_positive("dt", dt)
+    xi, u, n = _vectors("xi", xi), _vectors("u", u), _vectors("n", n)
+    load = np.asarray(load, dtype=float)
+    if np.any(load < 0.0):
+        m = int(np.flatnonzero(np.broadcast_to(load, (xi.shape[0],)) < 0.0)[0])
+        raise ValueError(f"load[{m}] = {np.broadcast_to(load, (xi.shape[0],))[m]!r} is not "
+                         "allowed: the normal load must be >= 0")
+
+    if mode == "tangent":
+        xi = xi - n * _dot(n, xi)[:, np.newaxis] + u * dt
+    else:
+        xi = n * _dot(n, xi + u * dt)[:, np.newaxis]
+    if law.k == 0.0:
+        xi = np.zeros_like(xi)
+
+    f0 = -law.k * xi - law.gamma * u
+    size = np.sqrt(_dot(f0, f0))
+    sliding = size > law.mu_s * load
+    scale = np.where(sliding, law.mu_d * load / np.where(sliding, size, 1.0), 1.0)
+    f = f0 * scale[:, np.newaxis]
+    if law.k > 0.0:
+        xi = np.where(sliding[:, np.newaxis], -(f + law.gamma * u) / law.k, xi)
+    return SliderResult(f=f, xi=xi, sliding=sliding)
+
+
+def rolling_velocity(n, omega_i, omega_j, L) -> np.ndarray:
+    r"""v_r = -L n × (ω_i - ω_j), the objective rolling velocity (Luding 2008 eq. 15).
+
+    ``n`` (M, 3) unit normal (j -> i) [-]; ``omega_i``, ``omega_j`` (M, 3) angular velocities
+    [rad/s]; ``L`` (M,) or scalar length [m] (this package: L = R*, module docstring).
+    Returns (M, 3) [m/s], in the tangent plane.
+    """
+    n, w = _vectors("n", n), _vectors("omega_i", omega_i) - _vectors("omega_j", omega_j)
+    return -np.asarray(L, dtype=float).reshape(-1, 1) * np.cross(n, w)
+
+
+def torsion_velocity(n, omega_i, omega_j, L) -> np.ndarray:
+    r"""v_o = L [n·(ω_i - ω_j)] n, the torsion (twisting) velocity (Luding 2008 eq. 16).
+
+    ``n`` (M, 3) unit normal [-]; ``omega_i``, ``omega_j`` (M, 3) [rad/s]; ``L`` (M,) or
+    scalar [m] (L = R*). Returns (M, 3) [m/s], along n.
+    """
+    n, w = _vectors("n", n), _vectors("omega_i", omega_i) - _vectors("omega_j", omega_j)
+    return (np.asarray(L, dtype=float).reshape(-1) * _dot(n, w))[:, np.newaxis] * n
+
+
+def _touching(kin, xi: np.ndarray) -> np.ndarray:
+    """The springs where the pair touches (δ > 0), zero elsewhere (M, 3) [m]."""
+    return np.where((np.asarray(kin.delta) > 0.0)[:, np.newaxis], xi, 0.0)
+
+
+def _part_result(**kwargs):
+    from dem_edu.contact.model import PartResult  # the model module imports this one
+
+    return PartResult(**kwargs)
+
+
+@dataclass(frozen=True)
+class TangentialFriction(SpringSlider):
+    """Sliding friction: k_t [N/m], gamma_t [N s/m], mu_s, mu_d [-] (the seed's four
+    parameters, with φ_d = mu_d/mu_s). The spring is in the tangent plane."""
+
+    def apply(self, kin, load, history, dt: float):
+        r"""f_t from :func:`spring_slider` with u = v_t, as a force on i at the contact point.
+
+        ``kin`` a :class:`~dem_edu.contact.model.Kinematics` of M contacts, ``load`` (M,) [N],
+        ``history`` (M, 3) springs [m], ``dt`` [s]. Returns a ``PartResult`` with ``force``
+        (M, 3) [N] and the updated springs (zero where δ <= 0: a spring lives only while the
+        particles touch). The lever-arm torques -a'_k n × f_t are added by the contact model
+        (:meth:`~dem_edu.contact.model.ContactModel.forces`), so ``torque_i``/``torque_j`` are
+        ``None`` here.
+        """
+        r = spring_slider(self, history, kin.v_t, load, dt, n=kin.n, mode="tangent")
+        return _part_result(force=r.f, torque_i=None, torque_j=None,
+                            history=_touching(kin, r.xi), active=None)
+
+
+@dataclass(frozen=True)
+class RollingResistance(SpringSlider):
+    """Rolling resistance: k_r [N/m], gamma_r [N s/m], mu_r (= mu_s) and its dynamic value
+    mu_d [-], acting on v_r = -R* n × (ω_i - ω_j); torque T = R* n × f_r (+T on i, -T on j)."""
+
+    def apply(self, kin, load, history, dt: float):
+        """Rolling torques for M contacts (``PartResult`` with ``force=None``); arguments as in
+        :meth:`TangentialFriction.apply`."""
+        L = np.asarray(kin.R_star, dtype=float).reshape(-1)
+        u = rolling_velocity(kin.n, kin.omega_i, kin.omega_j, L)
+        r = spring_slider(self, history, u, load, dt, n=kin.n, mode="tangent")
+        torque = L[:, np.newaxis] * np.cross(kin.n, r.f)
+        return _part_result(force=None, torque_i=torque, torque_j=-torque,
+                            history=_touching(kin, r.xi), active=None)
+
+
+@dataclass(frozen=True)
+class TorsionResistance(SpringSlider):
+    """Torsion resistance: k_o [N/m], gamma_o [N s/m], mu_o (= mu_s) and its dynamic value
+    mu_d [-], acting on v_o = R* [n·(ω_i - ω_j)] n; torque T = R* f_o (+ on i, - on j)."""
+
+    mode = "normal"
+
+    def apply(self, kin, load, history, dt: float):
+        """Torsion torques for M contacts (``PartResult`` with ``force=None``); arguments as in
+        :meth:`TangentialFriction.apply`."""
+        L = np.asarray(kin.R_star, dtype=float).reshape(-1)
+        u = torsion_velocity(kin.n, kin.omega_i, kin.omega_j, L)
+        r = spring_slider(self, history, u, load, dt, n=kin.n, mode="normal")
+        torque = L[:, np.newaxis] * r.f
+        return _part_result(force=None, torque_i=torque, torque_j=-torque,
+                            history=_touching(kin, r.xi), active=None)
