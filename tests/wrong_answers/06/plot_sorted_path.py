@@ -1,0 +1,20 @@
+EXERCISE = "06.plot_loop"
+FAILS = ["loop_line"]
+
+import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+
+def plot_loop(delta, f, k1, kc):
+    """Wrong: sorts the points by overlap, which destroys the loop (loading and unloading mixed)."""
+    d = np.asarray(delta, dtype=float)
+    order = np.argsort(d)
+    line = np.linspace(0.0, float(np.max(d)), 50)
+    fig = Figure()
+    ax = fig.subplots()
+    ax.plot(line, k1 * line, label="k1 delta")
+    ax.plot(line, -kc * line, label="-kc delta")
+    ax.plot(d[order], np.asarray(f)[order], label="f")
+    ax.set_xlabel("delta [m]")
+    ax.set_ylabel("f [N]")
+    return fig
