@@ -64,6 +64,16 @@ Choices where the sources disagree (and why)
   cohesion (liquid bridges) does not enter it (MercuryDPM's order normal -> friction ->
   adhesion). This module takes F as given and only requires F >= 0.
 
+Re-sticking at slow sliding (a property of the rule, shown in lesson 07)
+-------------------------------------------------------------------------
+After a slip the spring holds :math:`\mu_d F`; one step later the test force has grown by
+about :math:`k|u|\Delta t`. If that is below :math:`(\mu_s - \mu_d)F` the contact sticks again
+while still sliding, and the force saws between :math:`\mu_d F` and :math:`\mu_s F`. So the
+friction of a sliding contact is the dynamic value only above the speed
+:math:`u^* = (\mu_s - \mu_d)F/(k\,\Delta t)`; below it the mean friction lies between the
+two coefficients (MercuryDPM's test has the same property; it vanishes for μ_d = μ_s).
+:func:`dem_edu.contact.demos.incline` reports u* and measures sliding above it.
+
 Slips in the seed
 -----------------
 * The test force is printed :math:`f^t_o = -k_t\xi + \gamma_t v_t`: with + the dashpot would
@@ -176,6 +186,13 @@ def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.einsum("md,md->m", a, b)
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a × b for (M, 3) arrays, by components (for few contacts np.cross's overhead dominates)."""
+    return np.stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
+                     a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                     a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1)
+
+
 def spring_slider(law: SpringSlider, xi, u, load, dt: float, *, n,
                   mode: str = "tangent") -> SliderResult:
     r"""ξ = ξ' - n(n·ξ') + u Δt; f_0 = -k ξ - γ u; f = f_0 if |f_0| <= μ_s F, else
@@ -230,7 +247,7 @@ def rolling_velocity(n, omega_i, omega_j, L) -> np.ndarray:
     Returns (M, 3) [m/s], in the tangent plane.
     """
     n, w = _vectors("n", n), _vectors("omega_i", omega_i) - _vectors("omega_j", omega_j)
-    return -np.asarray(L, dtype=float).reshape(-1, 1) * np.cross(n, w)
+    return -np.asarray(L, dtype=float).reshape(-1, 1) * _cross(n, w)
 
 
 def torsion_velocity(n, omega_i, omega_j, L) -> np.ndarray:
@@ -285,7 +302,7 @@ class RollingResistance(SpringSlider):
         L = np.asarray(kin.R_star, dtype=float).reshape(-1)
         u = rolling_velocity(kin.n, kin.omega_i, kin.omega_j, L)
         r = spring_slider(self, history, u, load, dt, n=kin.n, mode="tangent")
-        torque = L[:, np.newaxis] * np.cross(kin.n, r.f)
+        torque = L[:, np.newaxis] * _cross(kin.n, r.f)
         return _part_result(force=None, torque_i=torque, torque_j=-torque,
                             history=_touching(kin, r.xi), active=None)
 
