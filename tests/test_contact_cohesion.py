@@ -422,3 +422,19 @@ def test_bad_water_content():
         bridge_volume(1e-3, 1e-3, water_content=15)
     with pytest.raises(ValueError, match="solid_density"):
         bridge_volume(1e-3, 1e-3, water_content=0.15, basis="mass")
+
+
+def test_figures_plot_the_law_data():
+    from dem_edu.figures.cohesion import liquid_bridge_figure, ratchet_cycle_figure
+
+    fig = ratchet_cycle_figure(k=1e5, cohesion_factor=0.15, releases=(0.0,), n=20)
+    lines = {ln.get_label(): ln.get_xydata() for ln in fig.axes[0].get_lines()}
+    total, normal, ratchet = lines["total"], lines["normal spring kδ"], lines[
+        "ratchet -ck(δ_a - δ)"]
+    np.testing.assert_allclose(total[:, 1], normal[:, 1] + ratchet[:, 1], atol=1e-12)
+    # loading line k δ (δ in µm on the axis)
+    np.testing.assert_allclose(normal[:21, 1], 1e5 * 1e-6 * normal[:21, 0], rtol=1e-12)
+    fig = liquid_bridge_figure(R_star=1e-3, v_stars=(1e-3,), n=30)
+    s, y = fig.axes[0].get_lines()[0].get_xydata().T
+    np.testing.assert_allclose(y, 1 / (1 + 1.05 * s + 2.5 * s**2), rtol=1e-12)
+    assert s[-1] == pytest.approx(1e-3 ** (-1 / 6), rel=1e-12)   # s+_c = (1 + θ/2) V*^(-1/6)
