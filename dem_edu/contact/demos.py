@@ -350,9 +350,10 @@ class RollingStop:
     """A sphere rolling on a flat plane, stopped by rolling resistance.
 
     ``v0`` [m/s]; ``mu_r`` [-]; ``stop_time`` [s] first time v_x = 0; ``stop_distance`` [m]
-    distance rolled by then; ``deceleration`` [m/s²] measured (least squares over the first
-    80 % of the stop); the theory ``theory_time`` v0/((5/7)μ_r g), ``theory_distance``
-    v0²/((10/7)μ_r g), ``theory_deceleration`` (5/7)μ_r g; ``run`` the :class:`PlaneRun`.
+    distance rolled by then; ``deceleration`` [m/s²] measured (least squares over 20-80 %
+    of the stop, after the springs' ramp); the theory ``theory_time`` v0/((5/7)μ_r g),
+    ``theory_distance`` v0²/((10/7)μ_r g), ``theory_deceleration`` (5/7)μ_r g; ``run`` the
+    :class:`PlaneRun`.
     """
 
     v0: float
@@ -389,7 +390,7 @@ def rolling_resistance_stop(v0: float = 0.1, *, mu_r: float = 0.05, mu_s: float 
         distance = decel_meas = math.nan
     else:
         distance = float(np.interp(t_meas, run.t, run.x[:, 0]))
-        window = run.t <= 0.8 * t_meas
+        window = (run.t >= 0.2 * t_meas) & (run.t <= 0.8 * t_meas)
         decel_meas = -_slope(run.t[window], run.v[window, 0])
     return RollingStop(v0=v0, mu_r=mu_r, stop_time=t_meas, stop_distance=distance,
                        deceleration=decel_meas, theory_time=t_stop,
@@ -402,7 +403,7 @@ class SpinDown:
     """A sphere spinning about the plane's normal, stopped by torsion resistance.
 
     ``omega0`` [rad/s]; ``mu_o`` [-]; ``stop_time`` [s] first time ω_z = 0;
-    ``angular_deceleration`` [rad/s²] measured (least squares over the first 80 %);
+    ``angular_deceleration`` [rad/s²] measured (least squares over 20-80 % of the stop);
     ``theory_time`` ω0 a/((5/2)μ_o g), ``theory_deceleration`` (5/2)μ_o g/a; ``run``.
     """
 
@@ -433,7 +434,7 @@ def torsion_spin_down(omega0: float = 20.0, *, mu_o: float = 0.05, mu_s: float =
     if math.isnan(t_meas):
         decel_meas = math.nan
     else:
-        window = run.t <= 0.8 * t_meas
+        window = (run.t >= 0.2 * t_meas) & (run.t <= 0.8 * t_meas)
         decel_meas = -_slope(run.t[window], run.omega[window, 2])
     return SpinDown(omega0=omega0, mu_o=mu_o, stop_time=t_meas,
                     angular_deceleration=decel_meas, theory_time=t_stop,
