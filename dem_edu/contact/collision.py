@@ -52,20 +52,27 @@ when Young's modulus and Poisson's ratio are given
 (:func:`~dem_edu.contact.parameters.hertz_time_step`), else t_c/50 of the Hertz impact; it is
 shortened in proportion when the tangential mode is the stiffer one.
 
-Accuracy, and why it beats a textbook velocity Verlet
------------------------------------------------------
+Accuracy against a reference engine, measured honestly
+------------------------------------------------------
 A reference engine (LAMMPS gran/hooke, velocity Verlet) gives, for e = 0.5 at Δt = t_c/50,
-e 1.4 % high and t_c 0.7 % short, errors proportional to Δt. Its dashpot uses the half-step
-velocity v_{n+1/2}, a first-order estimate of v_{n+1}. :func:`dem_edu.integrate.
-velocity_verlet_step` evaluates the dashpot at the predictor v_n + a_nΔt, which keeps the
-step second order for a velocity-dependent force; and the contact's end is located by
-Hermite interpolation, not by the first step with δ < 0. :func:`restitution_accuracy`
-measures the result (``benchmarks/contact_accuracy.py`` prints the table): at Δt = t_c/50,
-e is 0.16 % low and t_c 0.0055 % long, both shrinking as Δt² (at t_c/500: e 0.0016 % low,
-t_c 0.00007 % long) -- about 9x and 130x better than the reference at t_c/50.
-The remaining error of e comes from the dashpot's jump at δ = 0 (unclipped: the pull
--γδ̇ vanishes when the contact ends), which no fixed-step method resolves better than the
-step in which it falls.
+e 1.4 % high and t_c 0.7 % short, errors proportional to Δt. :func:`restitution_accuracy`
+measures ours over several phases of the step grid (where in a step the contact starts and
+ends), because the phase matters: the unclipped dashpot's force jumps by γv at δ = 0, at the
+start and at the end of the contact, and the step that holds a jump misplaces part of the
+impulse γv_outΔt. So the restitution has a phase-dependent first-order **scatter**, at
+most γΔt/m* = 2ηΔt (2.8 % at t_c/50 for e = 0.5; measured worst case over four phases
+1.2 %), the same mechanism and size in every fixed-step engine. Its **bias** (the mean over
+phases) is what the reference's 1.4 % is, and ours is second order: -0.15 % at t_c/50,
+-0.0015 % at t_c/500. The reason is velocity Verlet's dashpot, evaluated at the predictor
+v_n + a_nΔt (:func:`dem_edu.integrate.velocity_verlet_step`), a second-order estimate of
+v_{n+1}, where the reference uses the half-step velocity v_{n+1/2}, a first-order one. The
+contact time beats it further: the end of the contact is located by Hermite interpolation
+instead of the first step with δ < 0, so t_c is 0.006 % long on average at t_c/50 (worst
+phase 0.009 %) against the reference's 0.7 % short, and converges as Δt². (An earlier
+measurement of ours, e 0.16 % low and t_c 0.006 % long, is the bias: it ran one phase in
+which the two jumps cancel, the contact starting on a step with t_c a whole number of steps.)
+With ``clip="attractive"`` the force is continuous at the end of the contact, and only the
+start's jump remains.
 
 >>> from dem_edu.contact.normal import LinearNormal
 >>> res = collide(ContactModel(LinearNormal(k=1.0e3)), target="wall", radius=1e-3,
@@ -128,7 +135,8 @@ class CollisionResult:
 
     Frames: ``t`` (n,) [s]; ``delta`` (n,) overlap [m]; ``f_n`` (n,) normal force on i [N]
     (> 0 repulsive); ``f_t`` (n,) |tangential force| [N]; ``load`` (n,) the Coulomb load
-    max(f_n^law + k_c δ, 0) [N]; ``force_i``, ``force_j`` (n, 3) the forces on i and j [N]
+    max(f_n^law + k_c δ, 0) [N]; ``r_i``, ``r_j`` (n, 3) centres [m] (the wall's r_j
+    is its point at the origin); ``force_i``, ``force_j`` (n, 3) the forces on i and j [N]
     (from the integrator's accelerations; ``force_j`` is zero for a wall); ``v_i``, ``v_j``,
     ``omega_i``, ``omega_j`` (n, 3) [m/s], [rad/s] (j zero for a wall); ``energy`` (n,) kinetic
     + rotational + stored in the springs [J] (:func:`stored_energy`).
@@ -139,7 +147,8 @@ class CollisionResult:
     frame. Run: ``dt`` [s], ``dt_critical`` [s] (0: the method is unstable at every Δt),
     ``dt_ratio`` = Δt/Δt_crit (inf then), ``omega_max`` [rad/s], ``growth_per_step`` of the
     method on x'' = -ω_max² x at this Δt, ``method``, ``n_steps``, ``n_evals`` (force
-    evaluations), ``masses`` (m_i, m_j) [kg] (m_j inf for a wall), ``target``.
+    evaluations), ``masses`` (m_i, m_j) [kg] (m_j inf for a wall), ``target``; ``state`` the
+    contact's :class:`~dem_edu.contact.model.ContactState` after the last step.
     """
 
     t: np.ndarray
@@ -147,6 +156,8 @@ class CollisionResult:
     f_n: np.ndarray
     f_t: np.ndarray
     load: np.ndarray
+    r_i: np.ndarray
+    r_j: np.ndarray
     force_i: np.ndarray
     force_j: np.ndarray
     v_i: np.ndarray
@@ -171,6 +182,7 @@ class CollisionResult:
     n_evals: int
     masses: tuple[float, float]
     target: str
+    state: ContactState
 
 
 def stored_energy(model: ContactModel, delta, R_star, state: ContactState) -> np.ndarray:
@@ -413,6 +425,7 @@ def collide(model: ContactModel, *, target: str = "sphere", radius: float, densi
     vx0 = v_i[0, 0]
     return CollisionResult(
         t=traj.t, delta=kin.delta, f_n=f_n, f_t=np.linalg.norm(f_t, axis=1), load=load,
+        r_i=traj.x[:, 0], r_j=traj.x[:, 1] if sphere else np.zeros_like(v_i),
         force_i=force_i, force_j=force_j, v_i=v_i, v_j=v_j, omega_i=w_i, omega_j=w_j,
         energy=kinetic + stored, restitution=float(-v_rel_z[-1] / v_rel_z[0]),
         tangential_restitution=float(v_i[-1, 0] / vx0) if vx0 != 0.0 else math.nan,
@@ -420,7 +433,7 @@ def collide(model: ContactModel, *, target: str = "sphere", radius: float, densi
         max_overlap=float(np.max(kin.delta)), max_force=float(np.max(f_n)), ended=ended,
         dt=dt, dt_critical=dt_crit, dt_ratio=ratio, omega_max=omega_max,
         growth_per_step=float(traj.growth_per_step), method=method, n_steps=n_steps,
-        n_evals=traj.n_evals, masses=(m_i, m_j), target=target)
+        n_evals=traj.n_evals, masses=(m_i, m_j), target=target, state=state[0])
 
 
 # --------------------------------------------------------------------------------------------
@@ -499,34 +512,43 @@ class RestitutionAccuracy:
     """Measured e and t_c of a linear spring-dashpot collision against the closed form.
 
     ``e`` requested restitution; ``e_exact``, ``t_c_exact`` [s] from
-    :func:`~dem_edu.contact.parameters.linear_collision`; ``steps_per_contact`` (R,) t_c/Δt;
-    ``methods`` (P,) names; ``e_error``, ``t_c_error`` (P, R) signed relative errors
-    (measured/exact - 1) [-]; ``cost`` (P, R) force evaluations per collision;
-    ``dt_ratio`` (P, R) Δt/Δt_crit (inf: unstable at every Δt); ``refused`` (P, R) bool, Δt
-    beyond Δt_crit (run with the opt-in).
+    :func:`~dem_edu.contact.parameters.linear_collision`; ``clip``; ``steps_per_contact`` (R,)
+    nominal t_c/Δt; ``methods`` (P,) names; ``e_error``, ``t_c_error`` (P, R) the largest
+    relative error |measured/exact - 1| over the phases [-]; ``e_bias``, ``t_c_bias`` (P, R)
+    the mean signed relative error over the phases [-]; ``cost`` (P, R) force evaluations
+    per contact duration; ``dt_ratio`` (P, R) Δt/Δt_crit (inf: unstable at every Δt);
+    ``refused`` (P, R) bool, Δt beyond Δt_crit (run with the opt-in); ``phases`` runs per point.
     """
 
     e: float
     e_exact: float
     t_c_exact: float
+    clip: str
     steps_per_contact: np.ndarray
     methods: tuple[str, ...]
     e_error: np.ndarray
     t_c_error: np.ndarray
+    e_bias: np.ndarray
+    t_c_bias: np.ndarray
     cost: np.ndarray
     dt_ratio: np.ndarray
     refused: np.ndarray
+    phases: int
 
 
 def restitution_accuracy(e: float = 0.5, steps_per_contact=(5, 10, 20, 50, 100, 200, 500),
                          methods: tuple[str, ...] = METHODS, *, t_c: float = 1e-4,
                          radius: float = 1e-3, density: float = 2500.0,
-                         clip: str = "none") -> RestitutionAccuracy:
-    r"""e and t_c measured by :func:`collide` (sphere on a wall, linear law from e and t_c) at
-    Δt = t_c/N for each N in ``steps_per_contact`` and each method, against
-    :math:`e = e^{-\eta t_c}`, :math:`t_c = \pi/\omega` (clip "none") or the clipped closed
-    form. Runs beyond Δt_crit use ``allow_unstable=True`` and are flagged in ``refused``.
-    Returns :class:`RestitutionAccuracy`.
+                         clip: str = "none", phases: int = 4) -> RestitutionAccuracy:
+    r"""e and t_c measured by :func:`collide` (sphere on a wall, linear law from e and t_c)
+    against :math:`e = e^{-\eta t_c}`, :math:`t_c = \pi/\omega` (clip "none") or the
+    clipped closed form (:func:`~dem_edu.contact.parameters.linear_collision`).
+
+    For each nominal N in ``steps_per_contact`` and each method, ``phases`` runs place the
+    contact's start and end at different points of a step: run q uses
+    Δt = t_c/(N + ψ_q) and an initial gap φ_q v Δt, with ψ_q = (q + 1/2)/phases and
+    φ_q = (q + 0.3)/phases. Runs beyond Δt_crit use ``allow_unstable=True`` and are flagged
+    in ``refused``. Returns :class:`RestitutionAccuracy`.
     """
     pair = pair_properties(radius, density, target="wall")
     params = linear_from_restitution(e, t_c, pair.m_star, clip)
@@ -534,19 +556,26 @@ def restitution_accuracy(e: float = 0.5, steps_per_contact=(5, 10, 20, 50, 100, 
     model = ContactModel(params.law)
     ns = np.asarray(steps_per_contact, dtype=float)
     shape = (len(methods), ns.size)
-    e_err, t_err, cost, ratio = (np.empty(shape) for _ in range(4))
+    e_err, t_err, e_bias, t_bias, cost, ratio = (np.empty(shape) for _ in range(6))
     for p, method in enumerate(methods):
         for r, n in enumerate(ns):
-            res = collide(model, target="wall", radius=radius, density=density, speed=1.0,
-                          dt=exact.t_c / n, method=method, allow_unstable=True,
-                          t_max=1.5 * exact.t_c)
-            e_err[p, r] = res.restitution / exact.e - 1.0
-            t_err[p, r] = res.contact_time / exact.t_c - 1.0
-            cost[p, r] = EVALS_PER_STEP[method] * exact.t_c / res.dt
-            ratio[p, r] = res.dt_ratio
-    return RestitutionAccuracy(e=e, e_exact=exact.e, t_c_exact=exact.t_c,
+            de, dtc = [], []
+            for q in range(phases):
+                dt = exact.t_c / (n + (q + 0.5) / phases)
+                res = collide(model, target="wall", radius=radius, density=density, speed=1.0,
+                              dt=dt, method=method, allow_unstable=True,
+                              gap=(q + 0.3) / phases * dt, t_max=1.5 * exact.t_c + dt)
+                de.append(res.restitution / exact.e - 1.0)
+                dtc.append(res.contact_time / exact.t_c - 1.0)
+            e_err[p, r], t_err[p, r] = np.max(np.abs(de)), np.max(np.abs(dtc))
+            e_bias[p, r], t_bias[p, r] = np.mean(de), np.mean(dtc)
+            cost[p, r] = EVALS_PER_STEP[method] * n
+            ratio[p, r] = exact.omega0 * exact.t_c / n / STABILITY_LIMITS[method] if (
+                STABILITY_LIMITS[method] > 0.0) else math.inf
+    return RestitutionAccuracy(e=e, e_exact=exact.e, t_c_exact=exact.t_c, clip=clip,
                                steps_per_contact=ns, methods=tuple(methods), e_error=e_err,
-                               t_c_error=t_err, cost=cost, dt_ratio=ratio, refused=ratio > 1.0)
+                               t_c_error=t_err, e_bias=e_bias, t_c_bias=t_bias, cost=cost,
+                               dt_ratio=ratio, refused=ratio > 1.0, phases=phases)
 
 
 @dataclass(frozen=True)
