@@ -517,7 +517,8 @@ class RestitutionAccuracy:
     relative error |measured/exact - 1| over the phases [-]; ``e_bias``, ``t_c_bias`` (P, R)
     the mean signed relative error over the phases [-]; ``cost`` (P, R) force evaluations
     per contact duration; ``dt_ratio`` (P, R) Δt/Δt_crit (inf: unstable at every Δt);
-    ``refused`` (P, R) bool, Δt beyond Δt_crit (run with the opt-in); ``phases`` runs per point.
+    ``refused`` (P, R) bool, Δt beyond a finite Δt_crit (run with the opt-in; forward Euler,
+    unstable at every Δt, is never refused); ``phases`` runs per point.
     """
 
     e: float
@@ -575,7 +576,8 @@ def restitution_accuracy(e: float = 0.5, steps_per_contact=(5, 10, 20, 50, 100, 
     return RestitutionAccuracy(e=e, e_exact=exact.e, t_c_exact=exact.t_c, clip=clip,
                                steps_per_contact=ns, methods=tuple(methods), e_error=e_err,
                                t_c_error=t_err, e_bias=e_bias, t_c_bias=t_bias, cost=cost,
-                               dt_ratio=ratio, refused=ratio > 1.0, phases=phases)
+                               dt_ratio=ratio, refused=np.isfinite(ratio) & (ratio > 1.0),
+                               phases=phases)
 
 
 @dataclass(frozen=True)
