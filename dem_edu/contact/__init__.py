@@ -33,6 +33,11 @@ Modules
   history; and the force-overlap tracer for prescribed overlap paths.
 * :mod:`dem_edu.contact.model` -- the contact model composed of a normal law and the optional
   parts a scene names (tangential, rolling, torsion, cohesion), and the contact kinematics.
+* :mod:`dem_edu.contact.tangential` -- the stick-slip spring-slider: sliding friction, rolling
+  and torsion resistance.
+* :mod:`dem_edu.contact.cohesion` -- liquid bridges and the ratchet effect's pull-back spring.
+* :mod:`dem_edu.contact.collision` -- one two-particle collision stepped by the integrators,
+  with its measured restitution, contact time, largest overlap and force.
 * :mod:`dem_edu.contact.parameters` -- physical parameters in (restitution, contact time,
   Young's modulus, Poisson's ratio, density, radius), stiffness, damping, contact time and the
   critical and recommended Δt out, each with its derivation.
@@ -239,4 +244,42 @@ __all__ += [
     "coulomb_load",
     "kinematics",
     "wall_kinematics",
+]
+
+from dem_edu.contact.cohesion import (  # noqa: E402
+    LiquidBridge,
+    RatchetCohesion,
+    capillary_force,
+    rupture_distance,
+)
+from dem_edu.contact.collision import (  # noqa: E402
+    CollisionResult,
+    collide,
+    collision_model,
+)
+from dem_edu.contact.tangential import (  # noqa: E402
+    RollingResistance,
+    SpringSlider,
+    TangentialFriction,
+    TorsionResistance,
+    rolling_velocity,
+    spring_slider,
+    torsion_velocity,
+)
+
+__all__ += [
+    "CollisionResult",
+    "LiquidBridge",
+    "RatchetCohesion",
+    "RollingResistance",
+    "SpringSlider",
+    "TangentialFriction",
+    "TorsionResistance",
+    "capillary_force",
+    "collide",
+    "collision_model",
+    "rolling_velocity",
+    "rupture_distance",
+    "spring_slider",
+    "torsion_velocity",
 ]

@@ -144,7 +144,8 @@ class CollisionResult:
     Measured: ``restitution``, ``tangential_restitution`` (``nan`` head-on),
     ``rebound_angular_velocity`` [rad/s], ``contact_time`` [s] (``nan`` if not ended),
     ``max_overlap`` [m], ``max_force`` [N]; ``ended`` whether the contact was over at the last
-    frame. Run: ``dt`` [s], ``dt_critical`` [s] (0: the method is unstable at every Δt),
+    frame (δ <= 0 and no part, e.g. a liquid bridge, still active). Run: ``dt`` [s],
+    ``dt_critical`` [s] (0: the method is unstable at every Δt),
     ``dt_ratio`` = Δt/Δt_crit (inf then), ``omega_max`` [rad/s], ``growth_per_step`` of the
     method on x'' = -ω_max² x at this Δt, ``method``, ``n_steps``, ``n_evals`` (force
     evaluations), ``masses`` (m_i, m_j) [kg] (m_j inf for a wall), ``target``; ``state`` the
@@ -304,7 +305,7 @@ def collide(model: ContactModel, *, target: str = "sphere", radius: float, densi
     youngs, poisson : E [Pa] and ν of the material, only for the Hertz default Δt (Rayleigh).
     gap : initial gap between the surfaces [m] >= 0 (< 0, overlapping, is refused).
     t_max : how long to run [s] (default: the gap's flight time plus twice the estimated
-        contact duration).
+        contact duration, plus 4 rupture distances / v_n with a liquid bridge).
 
     Returns a :class:`CollisionResult`.
     """
@@ -354,6 +355,9 @@ def collide(model: ContactModel, *, target: str = "sphere", radius: float, densi
         raise UnstableTimeStepError("dt/dt_crit", ratio, 1.0, dt_crit, method)
     if t_max is None:
         t_max = gap / v_n + 2.0 * _duration_estimate(model, pair.m_star, pair.R_star, v_n)
+        rupture = getattr(model.cohesion, "rupture_distance", None)
+        if rupture is not None:            # a bridge keeps pulling until it breaks
+            t_max += 4.0 * float(np.max(rupture(pair.R_star))) / v_n
     t_max = require_positive("t_max", t_max)
     n_steps = max(int(math.ceil(t_max / dt)), 2)
 
@@ -400,12 +404,13 @@ def collide(model: ContactModel, *, target: str = "sphere", radius: float, densi
         f_n = np.array([o.f_n[0] for o in frames])
         f_t = np.array([o.f_t[0] for o in frames])
         load = np.array([o.load[0] for o in frames])
+        active = np.array([o.active[0] for o in frames])
         states = [o.state for o in frames]
         stored = np.array([stored_energy(model, kin.delta[k:k + 1], kin.R_star[k:k + 1], s)[0]
                            for k, s in enumerate(states)])
     else:                               # history-free: one vectorised evaluation of all frames
         out = model.forces(kin, model.initial_state(traj.t.size), dt)
-        f_n, f_t, load = out.f_n, out.f_t, out.load
+        f_n, f_t, load, active = out.f_n, out.f_t, out.load, out.active
         stored = stored_energy(model, kin.delta, kin.R_star, out.state)
 
     v_i, w_i = traj.v[:, 0], traj.v[:, 2 if sphere else 1]
@@ -422,6 +427,7 @@ def collide(model: ContactModel, *, target: str = "sphere", radius: float, densi
 
     v_rel_z = v_i[:, _N] - v_j[:, _N]
     contact_time, ended = _contact_time(traj.t, kin.delta, -v_rel_z, dt)
+    ended = ended and not bool(active[-1])
     vx0 = v_i[0, 0]
     return CollisionResult(
         t=traj.t, delta=kin.delta, f_n=f_n, f_t=np.linalg.norm(f_t, axis=1), load=load,
