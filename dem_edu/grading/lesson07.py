@@ -166,8 +166,8 @@ def _stick(r):
         assert bad.size == 0, (
             f"case {name}, contact {bad[0]}: |f0| = {c['size'][bad[0]]:.4g} N <= mu_s F = "
             f"{c['mu_s'] * c['load'][bad[0]]:.4g} N, so it sticks with f = f0 = -k_t xi - "
-            f"gamma_t v_t = {c['f0'][bad[0]]}, got {c['f'][bad[0]]} (is the stick test "
-            f"|f0| <= mu_s F, not mu_d F?)")
+            f"gamma_t v_t = {c['f0'][bad[0]]}, got {c['f'][bad[0]]} (the dashpot opposes v_t; "
+            f"the stick test compares |f0| with the static limit mu_s F)")
         keep = np.linalg.norm(c["xi_new"] - c["xi"], axis=1)
         bad = np.flatnonzero(stick & (keep > 1e-9 * np.max(np.abs(c["xi"]))))
         assert bad.size == 0, f"case {name}, contact {bad[0]}: a sticking spring is kept as it is"
