@@ -1,0 +1,23 @@
+EXERCISE = "05.plot_force_overlap"
+FAILS = ["loop_data", "end_pull"]
+
+import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+
+def plot_force_overlap(k, gamma, m_star, v0):
+    """Wrong: the force clipped at zero, max(f, 0), although the contract asks for the
+    unclipped law."""
+    eta = gamma / (2.0 * m_star)
+    omega = np.sqrt(k / m_star - eta**2)
+    t = np.linspace(0.0, np.pi / omega, 201)
+    delta = v0 / omega * np.exp(-eta * t) * np.sin(omega * t)
+    delta_dot = v0 * np.exp(-eta * t) * (np.cos(omega * t) - eta / omega * np.sin(omega * t))
+    fig = Figure()
+    ax = fig.subplots()
+    ax.plot(delta, np.maximum(k * delta + gamma * delta_dot, 0.0), label="f")
+    ax.plot(delta, k * delta, label="k delta")
+    ax.set_xlabel("delta [m]")
+    ax.set_ylabel("f [N]")
+    ax.legend()
+    return fig
