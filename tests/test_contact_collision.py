@@ -229,3 +229,18 @@ def test_bad_input(kwargs, match):
 def test_collision_model_bad_input(kwargs, match):
     with pytest.raises(ValueError, match=match):
         collision_model(radius=A, density=RHO, **kwargs)
+
+
+def test_critical_step_counts_the_ratchet_spring():
+    """The ratchet's second spring c k acts in parallel with k on unloading, so the stiffest
+    normal frequency is sqrt((1 + c) k / m*) and Δt_crit = 2/that for velocity Verlet."""
+    from dem_edu.contact.cohesion import RatchetCohesion
+
+    k, c, a, rho = 1e4, 0.25, 1e-3, 2500.0
+    m = rho * 4.0 / 3.0 * math.pi * a**3                  # sphere against a wall: m* = m
+    model = ContactModel(LinearNormal(k, 0.0), cohesion=RatchetCohesion(k, c))
+    res = collide(model, target="wall", radius=a, density=rho, speed=0.1)
+    assert res.dt_critical == pytest.approx(2.0 / math.sqrt((1 + c) * k / m), rel=1e-12)
+    dt_between = 0.5 * (2.0 / math.sqrt((1 + c) * k / m) + 2.0 / math.sqrt(k / m))
+    with pytest.raises(UnstableTimeStepError):
+        collide(model, target="wall", radius=a, density=rho, speed=0.1, dt=dt_between)

@@ -216,14 +216,24 @@ def stored_energy(model: ContactModel, delta, R_star, state: ContactState) -> np
     return e
 
 
-def _omega_normal(model: ContactModel, m_star: float, R_star: float, v_n: float) -> float:
+def _omega_normal(model: ContactModel, m_star: float, R_star: float, v_n: float,
+                  wall: bool = False) -> float:
+    """The stiffest normal frequency [rad/s]: the normal law's stiffest slope plus a cohesion
+    part's (the ratchet's second spring c k, a liquid bridge's steepest |dF/dS|), which act in
+    parallel with it on unloading."""
     law = model.normal
+    cohesion = model.cohesion
+    if hasattr(cohesion, "max_stiffness"):
+        k_coh = float(cohesion.max_stiffness(R_star, wall))
+    else:
+        k_coh = float(getattr(cohesion, "stiffness", 0.0) or 0.0)
     if isinstance(law, LinearNormal):
-        return math.sqrt(law.k / m_star)
+        return math.sqrt((law.k + k_coh) / m_star)
     if isinstance(law, LudingNormal):
-        return math.sqrt(law.kp / m_star)
+        return math.sqrt((law.kp + k_coh) / m_star)
     if isinstance(law, HertzNormal):
-        return math.sqrt(hertz_impact(law.E_star, R_star, m_star, v_n).k_tangent_max / m_star)
+        k_n = hertz_impact(law.E_star, R_star, m_star, v_n).k_tangent_max
+        return math.sqrt((k_n + k_coh) / m_star)
     raise ValueError(f"model.normal = {law!r} is not allowed: collide knows the linear, Hertz "
                      "and Luding laws")
 
@@ -339,7 +349,7 @@ def collide(model: ContactModel, *, target: str = "sphere", radius: float, densi
     if v_n <= 0.0:
         raise ValueError(f"angle = {angle!r} gives no normal approach: it must be < 90 deg")
 
-    omega_n = _omega_normal(model, pair.m_star, pair.R_star, v_n)
+    omega_n = _omega_normal(model, pair.m_star, pair.R_star, v_n, wall=not sphere)
     omega_max = omega_n
     k_t = getattr(model.tangential, "k", None)
     if k_t:
