@@ -57,8 +57,13 @@ import numpy as np
 
 from dem_edu.contact.model import ContactModel, ContactState, wall_kinematics
 from dem_edu.contact.parameters import linear_from_restitution
-from dem_edu.contact.tangential import RollingResistance, TangentialFriction, TorsionResistance
-from dem_edu.errors import UnstableTimeStepError, require_positive, require_range
+from dem_edu.contact.tangential import (
+    RollingResistance,
+    TangentialFriction,
+    TorsionResistance,
+    spring_slider,
+)
+from dem_edu.errors import UnstableTimeStepError, require_int, require_positive, require_range
 from dem_edu.integrate import STABILITY_LIMITS, integrate
 
 __all__ = [
@@ -74,6 +79,8 @@ __all__ = [
     "incline_sweep",
     "rolling_resistance_stop",
     "torsion_spin_down",
+    "StickSlip",
+    "stick_slip",
 ]
 
 _ORIGIN = np.zeros(3)
@@ -439,3 +446,83 @@ def torsion_spin_down(omega0: float = 20.0, *, mu_o: float = 0.05, mu_s: float =
     return SpinDown(omega0=omega0, mu_o=mu_o, stop_time=t_meas,
                     angular_deceleration=decel_meas, theory_time=t_stop,
                     theory_deceleration=decel, run=run)
+
+
+# --------------------------------------------------------------------------------------------
+# Stick-slip in time: one contact pulled at a constant slip velocity
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class StickSlip:
+    """The force history of one spring-slider pulled at a constant slip velocity.
+
+    ``t`` (n,) [s] the times t_k = kΔt, k = 1..n_steps, after each step; ``f_t`` (n,) the
+    force magnitude |f_t| after step k [N]; ``sliding`` (n,) bool, the slider slipped in step
+    k; ``static_limit`` μ_s F [N]; ``dynamic_limit`` μ_d F [N]; ``resticking_speed``
+    u* = (μ_s - μ_d)F/(k_t Δt) [m/s], below which a sliding contact re-sticks (0 for
+    μ_d = μ_s);
+    ``mean_friction`` the mean of |f_t|/F over the second half of the run [-]; the inputs
+    ``v`` [m/s], ``load`` F [N], ``k_t`` [N/m], ``gamma_t`` [N s/m], ``mu_s``, ``mu_d`` [-],
+    ``dt`` [s].
+    """
+
+    t: np.ndarray
+    f_t: np.ndarray
+    sliding: np.ndarray
+    static_limit: float
+    dynamic_limit: float
+    resticking_speed: float
+    mean_friction: float
+    v: float
+    load: float
+    k_t: float
+    gamma_t: float
+    mu_s: float
+    mu_d: float
+    dt: float
+
+
+def stick_slip(v: float, load: float, k_t: float, mu_s: float, mu_d: float | None, dt: float,
+               n_steps: int, *, gamma_t: float = 0.0) -> StickSlip:
+    r"""Per step :math:`\xi \leftarrow \xi + u\Delta t`, :math:`f_0 = -k_t\xi - \gamma_t u`;
+    stick if :math:`|f_0| \le \mu_s F`, else :math:`|f| = \mu_d F` and the spring is reset
+    (seed, "Sliding/stick-slip model"; :func:`~dem_edu.contact.tangential.spring_slider`,
+    stepped ``n_steps`` times at a fixed load).
+
+    One contact (normal +z) starts with a relaxed spring (ξ = 0) and is sheared at the constant
+    slip velocity u = (``v``, 0, 0) [m/s], v > 0, under the constant normal load ``load``
+    F [N] > 0, with the slider :class:`~dem_edu.contact.tangential.TangentialFriction`
+    (``k_t`` [N/m] > 0, ``gamma_t`` [N s/m] >= 0, ``mu_s`` >= ``mu_d`` >= 0 [-]; ``mu_d`` None:
+    μ_s); ``dt`` Δt [s] > 0. With γ_t = 0, while it sticks the force grows by k_t vΔt per
+    step; a slip drops it to μ_d F. Below u* = (μ_s - μ_d)F/(k_tΔt) the next step sticks again
+    and the force saws between μ_d F and μ_s F; above it the contact slides at μ_d F.
+
+    Returns a :class:`StickSlip` (arrays of shape (n_steps,)). The loop is over time steps.
+
+    >>> r = stick_slip(0.01, 1.0, 2.0e3, 0.5, 0.4, 1.0e-3, 30)
+    >>> float(r.f_t[0]), int(r.sliding.sum()) > 0, bool(r.f_t.max() <= 0.5)
+    (0.02, True, True)
+    """
+    v = require_positive("v", v)
+    load = require_positive("load", load)
+    dt = require_positive("dt", dt)
+    n_steps = require_int("n_steps", n_steps, minimum=1)
+    law = TangentialFriction(k=require_positive("k_t", k_t), gamma=gamma_t, mu_s=mu_s,
+                             mu_d=mu_d)
+    xi = np.zeros((1, 3))
+    u = np.array([[v, 0.0, 0.0]])
+    n = _NORMAL.reshape(1, 3)
+    F = np.array([load])
+    f_t = np.empty(n_steps)
+    sliding = np.empty(n_steps, dtype=bool)
+    for k in range(n_steps):
+        step = spring_slider(law, xi, u, F, dt, n=n)
+        xi = step.xi
+        f_t[k] = float(np.linalg.norm(step.f[0]))
+        sliding[k] = bool(step.sliding[0])
+    half = f_t[n_steps // 2:]
+    return StickSlip(t=dt * np.arange(1, n_steps + 1), f_t=f_t, sliding=sliding,
+                     static_limit=law.mu_s * load, dynamic_limit=law.mu_d * load,
+                     resticking_speed=(law.mu_s - law.mu_d) * load / (law.k * dt),
+                     mean_friction=float(np.mean(half)) / load, v=v, load=load, k_t=law.k,
+                     gamma_t=law.gamma, mu_s=law.mu_s, mu_d=law.mu_d, dt=dt)

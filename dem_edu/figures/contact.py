@@ -10,8 +10,10 @@ from matplotlib.figure import Figure
 from dem_edu.contact.collision import (
     CollisionResult,
     HertzComparison,
+    ObliqueSweep,
     RestitutionAccuracy,
     hertz_comparison,
+    oblique_sweep,
     restitution_accuracy,
 )
 from dem_edu.figures import Product
@@ -20,7 +22,8 @@ from dem_edu.plotting import new_figure, work_precision_axes
 #: LAMMPS gran/hooke with velocity Verlet, e = 0.5 at Δt = t_c/50: e 1.4 % high, t_c 0.7 % short.
 REFERENCE_E_ERROR, REFERENCE_T_C_ERROR = 0.014, 0.007
 
-__all__ = ["PRODUCTS", "collision_figure", "restitution_accuracy_figure", "hertz_figure"]
+__all__ = ["PRODUCTS", "collision_figure", "restitution_accuracy_figure", "hertz_figure",
+           "oblique_impact_figure"]
 
 
 def collision_figure(res: CollisionResult, *, title: str = "") -> Figure:
@@ -103,6 +106,43 @@ def hertz_figure(cmp: HertzComparison) -> Figure:
     return fig
 
 
+def oblique_impact_figure(sweep: ObliqueSweep) -> Figure:
+    """Left: tangential restitution e_t = v_t'/v_t against the angle from the normal; right:
+    the rebound spin aω'/v_t. Each panel: the measured points (line "measured"), rigid-body
+    impulse theory with the sticking branch ending in rolling (line "theory, beta = 0") and
+    with a fully elastic tangential recoil (line "theory, beta = 1"), and the angles above
+    which the contact slides throughout, tanθ = (7/2)μ(1 + e)/(1 + β)."""
+    fig, axes = new_figure(1, 2, width=11.0, height=4.3)
+    for ax, meas, name, attr in (
+            (axes[0], sweep.tangential_restitution, r"$e_t = v_t'/v_t$",
+             "tangential_restitution"),
+            (axes[1], sweep.spin_ratio, r"$a\omega'/v_t$", "spin_ratio")):
+        ax.plot(sweep.angle_fine, getattr(sweep.curve, attr), color="k",
+                label="theory, beta = 0")
+        ax.plot(sweep.angle_fine, getattr(sweep.curve_elastic, attr), "--", color="0.45",
+                label="theory, beta = 1")
+        ax.plot(sweep.angle, meas, "o", color="tab:blue", mfc="none", ms=8, label="measured")
+        ax.axvline(sweep.curve.sliding_limit, color="tab:red", ls=":",
+                   label=rf"sliding above {sweep.curve.sliding_limit:.1f}° (beta = 0)")
+        ax.axvline(sweep.curve_elastic.sliding_limit, color="0.45", ls=":",
+                   label=rf"sliding above {sweep.curve_elastic.sliding_limit:.1f}° (beta = 1)")
+        ax.set_xlabel(r"angle from the normal $\theta$ [deg]")
+        ax.set_ylabel(name)
+        ax.set_xlim(0.0, 90.0)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[0].set_title(rf"Oblique impact on a wall: $\mu = {sweep.mu:g}$, "
+                      rf"$e = {sweep.e_nominal:g}$", fontsize=10)
+    axes[1].set_title(rf"rebound spin ($\Delta t/\Delta t_{{crit}}$ = {sweep.dt_ratio:.2g})",
+                      fontsize=10)
+    return fig
+
+
+def _oblique(fast: bool) -> Figure:
+    angles = (10.0, 40.0, 70.0) if fast else np.arange(5.0, 86.0, 5.0)
+    return oblique_impact_figure(oblique_sweep(angles))
+
+
 def _accuracy(fast: bool) -> Figure:
     if fast:
         return restitution_accuracy_figure(restitution_accuracy(
@@ -122,4 +162,9 @@ PRODUCTS = [
     Product(name="hertz_vs_theory.png", make=_hertz,
             description="Hertz collisions against Hertz theory: force-overlap curves and the "
                         "errors of the largest overlap, largest force and contact time"),
+    Product(name="oblique_impact.png", make=_oblique,
+            description="A sphere's oblique impact on a wall with the spring-slider "
+                        "(μ = 0.3, e = 0.8): tangential restitution and rebound spin against "
+                        "the angle, with rigid-body impulse theory (sliding branch, and "
+                        "sticking ending in rolling or in an elastic recoil)"),
 ]

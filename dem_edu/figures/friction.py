@@ -1,7 +1,8 @@
-"""Figures of lesson 07: friction on an incline, rolling and torsion resistance.
+"""Figures of lesson 07: stick-slip in time, friction on an incline, rolling and torsion
+resistance.
 
-Data come from :mod:`dem_edu.contact.demos` (``incline_sweep``, ``rolling_resistance_stop``,
-``torsion_spin_down``); this module only draws.
+Data come from :mod:`dem_edu.contact.demos` (``stick_slip``, ``incline_sweep``,
+``rolling_resistance_stop``, ``torsion_spin_down``); this module only draws.
 """
 
 from __future__ import annotations
@@ -13,15 +14,53 @@ from dem_edu.contact.demos import (
     InclineSweep,
     RollingStop,
     SpinDown,
+    StickSlip,
     incline_sweep,
     rolling_resistance_stop,
+    stick_slip,
     torsion_spin_down,
 )
 from dem_edu.figures import Product
 from dem_edu.plotting import new_figure
 
 __all__ = ["PRODUCTS", "plot_incline", "plot_rolling_resistance", "incline_figure",
-           "rolling_resistance_figure"]
+           "rolling_resistance_figure", "stick_slip_figure", "stick_slip_product"]
+
+
+def stick_slip_figure(*runs: StickSlip) -> Figure:
+    """One axes per run (stacked): |f_t| [N] after each step against t [s] (line "|f_t|",
+    the steps that slipped marked, line "slipped"), and the constant limits "mu_s F" and
+    "mu_d F" over [0, n_steps Δt]; the title gives v, u* and the mean friction |f_t|/F over the
+    second half of the run."""
+    if not runs:
+        raise ValueError("runs = () is not allowed: give at least one StickSlip")
+    fig, axes = new_figure(len(runs), 1, width=7.5, height=3.0 * len(runs) + 0.4)
+    axes = np.atleast_1d(axes)
+    for ax, run in zip(axes, runs, strict=True):
+        ends = [0.0, float(run.t[-1])]
+        ax.plot(run.t, run.f_t, ".-", color="tab:blue", ms=3, lw=1.0, label="|f_t|")
+        ax.plot(run.t[run.sliding], run.f_t[run.sliding], "o", color="tab:red", mfc="none",
+                ms=5, label="slipped")
+        ax.plot(ends, [run.static_limit] * 2, "--", color="k", label="mu_s F")
+        ax.plot(ends, [run.dynamic_limit] * 2, ":", color="k", label="mu_d F")
+        regime = "re-sticks (v < u*)" if run.v < run.resticking_speed else "slides (v > u*)"
+        ax.set_title(rf"$v$ = {run.v:g} m/s, $u^*$ = {run.resticking_speed:.3g} m/s: "
+                     rf"{regime}; mean $|f_t|/F$ = {run.mean_friction:.3f}", fontsize=10)
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("|f_t| [N]")
+        ax.set_ylim(0.0, 1.15 * run.static_limit)
+        ax.legend(fontsize=8, loc="lower right")
+        ax.grid(alpha=0.3)
+    return fig
+
+
+def stick_slip_product(fast: bool = False) -> Figure:
+    """A slider (F = 1 N, k_t = 2000 N/m, μ_s = 0.5, μ_d = 0.4, Δt = 1 ms, u* = 0.05 m/s)
+    pulled below u* (the force saws between μ_d F and μ_s F) and above it (it slides at
+    μ_d F). The runs are cheap; ``fast`` only shortens them."""
+    n = 80 if fast else 160
+    return stick_slip_figure(stick_slip(0.0107, 1.0, 2.0e3, 0.5, 0.4, 1.0e-3, n),
+                             stick_slip(0.1, 1.0, 2.0e3, 0.5, 0.4, 1.0e-3, n // 2))
 
 
 def plot_incline(sweep: InclineSweep) -> Figure:
@@ -103,6 +142,10 @@ def rolling_resistance_figure(fast: bool = False) -> Figure:
 
 
 PRODUCTS = [
+    Product(name="stick_slip.png", make=stick_slip_product,
+            description="A spring-slider pulled at constant speed: below u* = "
+                        "(μ_s - μ_d)F/(k_t Δt) the force saws between μ_d F and μ_s F, above "
+                        "it the contact slides at μ_d F."),
     Product(name="friction_incline.png", make=incline_figure,
             description="Block and sphere released on an incline: measured acceleration "
                         "against the angle, with the stick/slide and roll/slip theories and "
