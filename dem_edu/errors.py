@@ -30,6 +30,7 @@ __all__ = [
     "require_int",
     "require_positive",
     "require_range",
+    "require_vectors",
 ]
 
 
@@ -108,3 +109,20 @@ def require_choice(name: str, value, choices: Iterable[str]) -> str:
         raise ValueError(
             f"{name} = {value!r} is not allowed: choose one of {', '.join(map(repr, choices))}")
     return value
+
+
+def require_vectors(name: str, value, dim: int = 3):
+    """``value`` as a float array of shape (M, dim) (one vector (dim,) becomes (1, dim)), or a
+    ``ValueError`` naming its shape.
+
+    >>> require_vectors("n", [0.0, 0.0, 1.0]).shape
+    (1, 3)
+    """
+    import numpy as np
+
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim == 1:
+        arr = arr[np.newaxis, :]
+    if arr.ndim != 2 or arr.shape[1] != dim:
+        raise ValueError(f"{name} has shape {np.shape(value)}: it must have shape (M, {dim})")
+    return arr

@@ -65,6 +65,7 @@ import numpy as np
 
 from dem_edu.contact import pair_geometry, wall_geometry
 from dem_edu.contact.normal import NormalLaw
+from dem_edu.errors import require_vectors
 
 __all__ = [
     "Kinematics",
@@ -273,15 +274,6 @@ class ContactModel:
                              active=active)
 
 
-def _vectors(name: str, value) -> np.ndarray:
-    arr = np.asarray(value, dtype=float)
-    if arr.ndim == 1:
-        arr = arr[np.newaxis, :]
-    if arr.ndim != 2 or arr.shape[1] != 3:
-        raise ValueError(f"{name} has shape {np.shape(value)}: it must have shape (M, 3)")
-    return arr
-
-
 def _tangential(n, v_rel) -> np.ndarray:
     return v_rel - np.einsum("md,md->m", v_rel, n)[:, np.newaxis] * n
 
@@ -294,7 +286,7 @@ def kinematics(r_i, v_i, omega_i, a_i, m_i, r_j, v_j, omega_j, a_j, m_j) -> Kine
     velocities [rad/s], ``a_*`` radii [m] and ``m_*`` masses [kg] (scalars or (M,)).
     R* = a_i a_j/(a_i + a_j), m* = m_i m_j/(m_i + m_j).
     """
-    r_i, v_i, w_i, r_j, v_j, w_j = (_vectors(nm, x) for nm, x in (
+    r_i, v_i, w_i, r_j, v_j, w_j = (require_vectors(nm, x) for nm, x in (
         ("r_i", r_i), ("v_i", v_i), ("omega_i", omega_i), ("r_j", r_j), ("v_j", v_j),
         ("omega_j", omega_j)))
     g = pair_geometry(r_i, r_j, v_i, v_j, a_i, a_j)
@@ -321,7 +313,7 @@ def wall_kinematics(r, v, omega, a, m, point, normal, v_wall=None) -> Kinematics
     ``r``, ``v``, ``omega`` (M, 3) [m], [m/s], [rad/s]; ``a`` [m], ``m`` [kg] scalars or (M,);
     ``point`` (3,) [m]; ``normal`` (3,); ``v_wall`` (3,) [m/s] (default at rest).
     """
-    r, v, w = _vectors("r", r), _vectors("v", v), _vectors("omega", omega)
+    r, v, w = require_vectors("r", r), require_vectors("v", v), require_vectors("omega", omega)
     g = wall_geometry(r, v, a, point, normal, v_wall)
     shape = g.delta.shape
     a = np.broadcast_to(np.asarray(a, dtype=float), shape)

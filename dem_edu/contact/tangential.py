@@ -110,7 +110,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from dem_edu.errors import require_choice, require_positive, require_range
+from dem_edu.errors import require_choice, require_positive, require_range, require_vectors
 
 __all__ = [
     "MODES",
@@ -173,15 +173,6 @@ class SliderResult:
     sliding: np.ndarray
 
 
-def _vectors(name: str, value) -> np.ndarray:
-    arr = np.asarray(value, dtype=float)
-    if arr.ndim == 1:
-        arr = arr[np.newaxis, :]
-    if arr.ndim != 2 or arr.shape[1] != 3:
-        raise ValueError(f"{name} has shape {np.shape(value)}: it must have shape (M, 3)")
-    return arr
-
-
 def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.einsum("md,md->m", a, b)
 
@@ -215,7 +206,7 @@ def spring_slider(law: SpringSlider, xi, u, load, dt: float, *, n,
     """
     require_choice("mode", mode, MODES)
     dt = require_positive("dt", dt)
-    xi, u, n = _vectors("xi", xi), _vectors("u", u), _vectors("n", n)
+    xi, u, n = require_vectors("xi", xi), require_vectors("u", u), require_vectors("n", n)
     load = np.asarray(load, dtype=float)
     if np.any(load < 0.0):
         m = int(np.flatnonzero(np.broadcast_to(load, (xi.shape[0],)) < 0.0)[0])
@@ -246,7 +237,8 @@ def rolling_velocity(n, omega_i, omega_j, L) -> np.ndarray:
     [rad/s]; ``L`` (M,) or scalar length [m] (this package: L = R*, module docstring).
     Returns (M, 3) [m/s], in the tangent plane.
     """
-    n, w = _vectors("n", n), _vectors("omega_i", omega_i) - _vectors("omega_j", omega_j)
+    n = require_vectors("n", n)
+    w = require_vectors("omega_i", omega_i) - require_vectors("omega_j", omega_j)
     return -np.asarray(L, dtype=float).reshape(-1, 1) * _cross(n, w)
 
 
@@ -256,7 +248,8 @@ def torsion_velocity(n, omega_i, omega_j, L) -> np.ndarray:
     ``n`` (M, 3) unit normal [-]; ``omega_i``, ``omega_j`` (M, 3) [rad/s]; ``L`` (M,) or
     scalar [m] (L = R*). Returns (M, 3) [m/s], along n.
     """
-    n, w = _vectors("n", n), _vectors("omega_i", omega_i) - _vectors("omega_j", omega_j)
+    n = require_vectors("n", n)
+    w = require_vectors("omega_i", omega_i) - require_vectors("omega_j", omega_j)
     return (np.asarray(L, dtype=float).reshape(-1) * _dot(n, w))[:, np.newaxis] * n
 
 
