@@ -424,7 +424,8 @@ def _labels(r):
 PLOT_STICK_SLIP = Exercise(
     "07.plot_stick_slip",
     calls={name: Call(*args) for name, args in SS_CASES.items()},
-    hidden=_HIDE_SLIDER,
+    hidden=_HIDE_SLIDER + ["dem_edu.contact.demos.stick_slip",
+                           "dem_edu.figures.friction.stick_slip_figure"],
     checks=[
         Check("step_times", 1, _times),
         Check("stick_slip_rule", 3, _rule,
