@@ -1,6 +1,7 @@
 """Figures of Part II's collisions: one collision's record, the measured restitution and
-contact time against Δt per integrator (and against cost), and Hertz collisions against Hertz
-theory. The data come from :mod:`dem_edu.contact.collision`; only the drawing is here."""
+contact time against Δt per integrator (and against cost), Hertz collisions against Hertz
+theory, and oblique impacts against rigid-body impulse theory. The data come from
+:mod:`dem_edu.contact.collision`; only the drawing is here."""
 
 from __future__ import annotations
 
