@@ -10,7 +10,10 @@ What is measured: for each contact model, one evaluation of M contacts, the way 
 pays for it: ``kinematics(...)`` from (M, 3) Fortran-ordered inputs, ``model.forces(kin, state,
 dt)`` and taking the returned state (the history update). The median of R timed calls, divided
 by M, is ``ns_per_contact``. Every timed call starts from the same input state (a fresh copy,
-made outside the timed region), so the state never drifts. The models' calls are timed
+made outside the timed region), so the state never drifts. R* and m* are constants of a pair:
+a code with ``geometry.pair_constants`` gets them computed once, outside the timed region, as
+an engine keeps them per neighbour list (``pair_constants_per_list``); a code without it
+computes them in every call. The models' calls are timed
 round-robin (1, 2, ..., 1, 2, ...), so a burst of load spreads over all models.
 
 Models: ``linear+tangential``; ``hertz+mindlin`` (a revision without ``MindlinFriction`` times
@@ -236,7 +239,19 @@ def preset_state(model, kin, scene: dict, stiffness: dict, key: str, dt: float):
     return dataclasses.replace(state, parts=tuple(parts)), preset
 
 
-def time_call(model, args: tuple, state0, dt: float):
+def pair_constant_kwargs(args: tuple) -> dict:
+    """``R_star``/``m_star`` computed once, as an engine keeps them per neighbour list, when
+    this code's ``kinematics`` takes them (a code without ``pair_constants`` recomputes them in
+    every call: ``{}``)."""
+    try:
+        from dem_edu.contact.geometry import pair_constants
+    except ImportError:
+        return {}
+    R_star, m_star = pair_constants(args[3], args[4], args[8], args[9])
+    return {"R_star": R_star, "m_star": m_star}
+
+
+def time_call(model, args: tuple, state0, dt: float, constants: dict):
     """One timed evaluation: kinematics + forces + taking the returned state, from a fresh
     copy of ``state0`` (made before the clock starts). Returns (seconds, output)."""
     from dem_edu.contact.model import kinematics
@@ -245,7 +260,7 @@ def time_call(model, args: tuple, state0, dt: float):
     gc.disable()
     try:
         start = time.perf_counter()
-        kin = kinematics(*args)
+        kin = kinematics(*args, **constants)
         out = model.forces(kin, state, dt)
         state = out.state
         return time.perf_counter() - start, out
@@ -261,6 +276,7 @@ def prepare(spec, scene: dict) -> dict:
     kin = kinematics(*scene[key])
     state0, preset = preset_state(model, kin, scene, stiffness, key, DT)
     return {"model": model, "label": label, "mu_d": mu_d, "args": scene[key], "kin": kin,
+            "constants": pair_constant_kwargs(scene[key]),
             "state0": state0, "preset": preset, "m": scene["m"], "times": []}
 
 
@@ -276,7 +292,8 @@ def time_models(cases: dict, repeats: int) -> None:
             if "error" in case:
                 continue
             try:
-                seconds, case["out"] = time_call(case["model"], case["args"], case["state0"], DT)
+                seconds, case["out"] = time_call(case["model"], case["args"], case["state0"], DT,
+                                                   case["constants"])
             except Exception as exc:  # noqa: BLE001 - a half-rewritten tree is reported
                 case["error"] = _error_text(exc)
                 continue
@@ -295,6 +312,7 @@ def summarize(case: dict) -> dict:
     out, kin, mu_d = case["out"], case["kin"], case["mu_d"]
     result = {"ns_per_contact": statistics.median(case["times"]) / case["m"] * 1e9,
               "model": case["label"], "springs_preset": case["preset"],
+              "pair_constants_per_list": bool(case["constants"]),
               "repeatable": bool(np.array_equal(case["first"], np.asarray(out.force_i))),
               "checksum": float(np.abs(out.force_i).sum() + np.abs(out.torque_i).sum()
                                 / RADIUS)}
@@ -445,6 +463,7 @@ def combine(current: list[dict], baseline: list[dict], name: str | None) -> dict
                                    ["ns_per_contact"] for r in current],
            "sliding_fraction": entry["sliding_fraction"], "model": entry["model"],
            "springs_preset": entry["springs_preset"],
+           "pair_constants_per_list": entry.get("pair_constants_per_list", False),
            "repeatable": all((r["dim2_padded"] if name is None else r["models"][name])
                              ["repeatable"] for r in current)}
     if baseline:

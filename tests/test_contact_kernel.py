@@ -10,6 +10,7 @@ import math
 import numpy as np
 import pytest
 
+from dem_edu.contact.geometry import pair_constants
 from dem_edu.contact.model import ContactModel, kinematics, wall_kinematics
 from dem_edu.contact.normal import HertzNormal, LinearNormal, LudingNormal
 from dem_edu.contact.species import pair_type, species_table
@@ -124,6 +125,25 @@ def test_c_ordered_and_column_major_inputs_give_the_same_forces():
     b = model.forces(kinematics(**f_s), model.initial_state(M), 1e-6)
     assert np.array_equal(a.force_i, b.force_i) and np.array_equal(a.torque_i, b.torque_i)
     assert b.force_i.flags["F_CONTIGUOUS"] and b.state.parts[0].flags["F_CONTIGUOUS"]
+
+
+def test_pair_constants_given_once_equal_those_computed_per_call():
+    rng = np.random.default_rng(5)
+    s = _scene(rng)
+    R_star, m_star = pair_constants(s["a_i"], s["m_i"], s["a_j"], s["m_j"])
+    want_R = 1.0 / (1.0 / s["a_i"] + 1.0 / s["a_j"])          # 1/R* = 1/a_i + 1/a_j
+    want_m = 1.0 / (1.0 / s["m_i"] + 1.0 / s["m_j"])
+    assert np.max(np.abs(R_star / want_R - 1.0)) <= 1e-14
+    assert np.max(np.abs(m_star / want_m - 1.0)) <= 1e-14
+    model = ContactModel(HertzNormal(E_star=1e9, alpha=0.3),
+                         tangential=MindlinFriction(G_star=2e8, mu_s=0.5))
+    a = model.forces(kinematics(**s), model.initial_state(M), 1e-6)
+    b = model.forces(kinematics(**s, R_star=R_star, m_star=m_star), model.initial_state(M), 1e-6)
+    assert np.array_equal(a.force_i, b.force_i) and np.array_equal(a.state.parts[0],
+                                                                    b.state.parts[0])
+    c = model.forces(kinematics(**s, R_star=2.0 * R_star, m_star=m_star),
+                     model.initial_state(M), 1e-6)
+    assert not np.allclose(a.force_i, c.force_i)          # the given constants are used
 
 
 @pytest.mark.parametrize("build", [

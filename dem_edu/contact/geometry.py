@@ -67,6 +67,7 @@ __all__ = [
     "wall_geometry",
     "kinematics",
     "wall_kinematics",
+    "pair_constants",
 ]
 
 
@@ -146,13 +147,16 @@ def _vectors(name: str, value) -> np.ndarray:
     return columns(arr)
 
 
-def kinematics(r_i, v_i, omega_i, a_i, m_i, r_j, v_j, omega_j, a_j, m_j) -> Kinematics:
+def kinematics(r_i, v_i, omega_i, a_i, m_i, r_j, v_j, omega_j, a_j, m_j, *, R_star=None,
+               m_star=None) -> Kinematics:
     r"""Sphere-sphere :class:`~dem_edu.contact.types.Kinematics`: n, δ, δ̇ and
     :math:`v_t` of :math:`v_{rel} = v_i - v_j + a'_i n\times\omega_i + a'_j n\times\omega_j`.
 
     ``r_*`` (M, 3) centres [m], ``v_*`` (M, 3) velocities [m/s], ``omega_*`` (M, 3) angular
     velocities [rad/s] (column-major arrays are used without a copy), ``a_*`` radii [m] and
-    ``m_*`` masses [kg] (scalars or (M,)). R* = a_i a_j/(a_i + a_j), m* = m_i m_j/(m_i + m_j).
+    ``m_*`` masses [kg] (scalars or (M,)). R* = a_i a_j/(a_i + a_j), m* = m_i m_j/(m_i + m_j),
+    computed here unless given: they are constants of the pair, which an engine computes once
+    per neighbour list (:func:`pair_constants`) rather than at every step.
     2-D disks are the plane z = 0 with spins about z (padding; the benchmark measures it).
     The per-step path: shapes are checked, values are not (module docstring).
     """
@@ -179,10 +183,24 @@ def kinematics(r_i, v_i, omega_i, a_i, m_i, r_j, v_j, omega_j, a_j, m_j) -> Kine
     w = lever_i[:, np.newaxis] * w_i
     w += lever_j[:, np.newaxis] * w_j
     v_rel += cross(n, w)
+    if R_star is None or m_star is None:
+        R_star, m_star = pair_constants(a_i, m_i, a_j, m_j)
     return Kinematics(n=n, delta=delta, delta_dot=-v_n, v_rel=v_rel, omega_i=w_i, omega_j=w_j,
-                      a_i=a_i, a_j=a_j, R_star=a_i * a_j / (a_i + a_j),
-                      m_star=m_i * m_j / (m_i + m_j), lever_i=lever_i, lever_j=lever_j,
-                      wall=False)
+                      a_i=a_i, a_j=a_j, R_star=R_star, m_star=m_star, lever_i=lever_i,
+                      lever_j=lever_j, wall=False)
+
+
+def pair_constants(a_i, m_i, a_j, m_j):
+    """(R*, m*) = (a_i a_j/(a_i + a_j), m_i m_j/(m_i + m_j)) [m], [kg] of sphere pairs.
+
+    Radii [m] and masses [kg] scalars or (M,). They do not change while a pair is listed, so a
+    caller that keeps a neighbour list computes them once per list and passes them to
+    :func:`kinematics` (``R_star=``, ``m_star=``).
+
+    >>> pair_constants(1.0, 2.0, 1.0, 2.0)
+    (0.5, 1.0)
+    """
+    return a_i * a_j / (a_i + a_j), m_i * m_j / (m_i + m_j)
 
 
 def wall_kinematics(r, v, omega, a, m, point, normal, v_wall=None) -> Kinematics:

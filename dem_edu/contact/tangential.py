@@ -181,6 +181,8 @@ class SpringSlider:
         object.__setattr__(self, "damped", bool(np.any(np.asarray(self.gamma) > 0.0)))
         object.__setattr__(self, "static_differs",
                            bool(np.any(np.asarray(mu_d) != np.asarray(self.mu_s))))
+        with np.errstate(divide="ignore"):            # mu_s = 0: every loaded spring slides
+            object.__setattr__(self, "_inv_mu_s", np.divide(1.0, self.mu_s))
 
     def initial_history(self, m: int) -> np.ndarray:
         """The springs of ``m`` new contacts: zeros of shape (m, 3) [m] (column-major)."""
@@ -233,11 +235,13 @@ def _slide(law: SpringSlider, k, xi, u, load, dt: float, n, mode: str, u_damp=No
     else:
         size = np.sqrt(dot(xi, xi))
         size *= k.reshape(-1) if np.ndim(k) else k
-    sliding = size > law.mu_s * load
     with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = np.fmin(1.0, law.mu_d * load / size)      # 0/0 -> nan -> 1 (fmin skips nan)
+        margin = load / size                             # F/|f0|; 0/0 -> nan
+        ratio = margin * law.mu_d                        # inf * 0 -> nan
+    sliding = margin < law._inv_mu_s                     # |f0| > mu_s F (nan: not sliding)
+    np.fmin(ratio, 1.0, out=ratio)                       # nan -> 1 (fmin skips nan)
     if law.static_differs:
-        ratio = np.fmax(ratio, ~sliding)                 # sticking rows keep f0
+        np.fmax(ratio, ~sliding, out=ratio)              # sticking rows keep f0
     ratio = ratio[:, np.newaxis]
     if not law.damped:
         if not np.ndim(k) and k == 0.0:                  # no spring, no dashpot: nothing
