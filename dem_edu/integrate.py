@@ -105,6 +105,7 @@ __all__ = [
     "leapfrog_step",
     "velocity_verlet_step",
     "rk4_step",
+    "step_function",
     "integrate",
     "amplification_matrix",
     "spectral_radius",
@@ -273,6 +274,13 @@ _STEPS = {
     "velocity_verlet": velocity_verlet_step,
     "rk4": rk4_step,
 }
+
+
+def step_function(method: str):
+    """The step function of ``method`` (one of ``METHODS``): ``step(x, v, a_n, a, t, dt) ->
+    (x_{n+1}, v_{n+1}, a_{n+1})``, the one :func:`integrate` uses (a particle engine calls the
+    same function on its state arrays)."""
+    return _STEPS[require_choice("method", method, METHODS)]
 
 
 # --------------------------------------------------------------------------------------------

@@ -156,22 +156,26 @@ def kinematics(r_i, v_i, omega_i, a_i, m_i, r_j, v_j, omega_j, a_j, m_j, *, R_st
     velocities [rad/s] (column-major arrays are used without a copy), ``a_*`` radii [m] and
     ``m_*`` masses [kg] (scalars or (M,)). R* = a_i a_j/(a_i + a_j), m* = m_i m_j/(m_i + m_j),
     computed here unless given: they are constants of the pair, which an engine computes once
-    per neighbour list (:func:`pair_constants`) rather than at every step.
+    per neighbour list (:func:`pair_constants`) rather than at every step. ``r_j = None``:
+    ``r_i`` is then the separation r_i - r_j itself (a periodic box's minimum image, which an
+    engine has already computed to find the touching pairs).
     2-D disks are the plane z = 0 with spins about z (padding; the benchmark measures it).
     The per-step path: shapes are checked, values are not (module docstring).
     """
-    r_i, v_i, w_i, r_j, v_j, w_j = (_vectors(nm, x) for nm, x in (
-        ("r_i", r_i), ("v_i", v_i), ("omega_i", omega_i), ("r_j", r_j), ("v_j", v_j),
-        ("omega_j", omega_j)))
+    separation = r_j is None
+    r_i, v_i, w_i, v_j, w_j = (_vectors(nm, x) for nm, x in (
+        ("r_i", r_i), ("v_i", v_i), ("omega_i", omega_i), ("v_j", v_j), ("omega_j", omega_j)))
+    if not separation:
+        r_j = _vectors("r_j", r_j)
     m = r_i.shape[0]
-    for name, arr in (("r_j", r_j), ("v_i", v_i), ("v_j", v_j), ("omega_i", w_i),
-                      ("omega_j", w_j)):
+    for name, arr in (("r_j", r_i if separation else r_j), ("v_i", v_i), ("v_j", v_j),
+                      ("omega_i", w_i), ("omega_j", w_j)):
         if arr.shape[0] != m:
             raise ValueError(f"{name} has {arr.shape[0]} rows but r_i has {m}: every (M, 3) "
                              "input must have the same M")
     a_i = a_i if isinstance(a_i, np.ndarray) else float(a_i)
     a_j = a_j if isinstance(a_j, np.ndarray) else float(a_j)
-    n = r_i - r_j                                        # r_ij, normalised in place
+    n = r_i.copy(order="F") if separation else r_i - r_j   # r_ij, normalised in place
     distance = np.sqrt(dot(n, n))
     n *= (1.0 / distance)[:, np.newaxis]
     delta = (a_i + a_j) - distance

@@ -1,0 +1,662 @@
+r"""The vectorised DEM engine: N particles, a Verlet list, walls, gravity, one force evaluation
+per step.
+
+The step (velocity Verlet by default, the package's own step functions of
+:mod:`dem_edu.integrate`, so the damped stability limits of Part I apply unchanged): the state
+arrays are X = (positions; rotation angles) and V = (velocities; angular velocities), each
+(2N, 3); the acceleration function
+
+1. rebuilds the Verlet list when a particle has moved more than half the skin
+   (:mod:`dem_edu.dem.neighbors`), gathers the per-contact parameters and pair constants
+   (R*, m*) of the new list once, and carries the history of surviving pairs by their keys
+   (:func:`dem_edu.contact.history.carry_history`, which refuses to drop a pair that still
+   interacts, such as an unruptured liquid bridge);
+2. tests the listed pairs' distances and keeps the **interacting** ones, |x_i - x_j| <
+   a_i + a_j + reach (reach 0, or a liquid bridge's rupture distance);
+3. evaluates the contact model on those rows only (:meth:`~dem_edu.contact.model.ContactModel.
+   forces`, the same function as the two-particle driver), walls included as partners;
+4. accumulates forces and torques per particle with ``np.bincount`` and adds gravity:
+   a = F/m + g, α = τ/I.
+
+The trial history of each evaluation is committed once per step; a listed pair that stops
+interacting returns to the model's initial history (its springs are zero once δ <= 0, Luding's
+memory is reset, a bridge that has ruptured is gone), which is what the model itself returns
+for such a pair, so evaluating only the interacting rows changes no number.
+
+Time step: at start-up the model's own :meth:`~dem_edu.contact.model.ContactModel.time_step`
+is asked for every pair of species (and species-wall pair), with the lightest particles of each
+species, for the chosen method: Δt/Δt_crit is reported as ``dt_over_dt_crit`` and a value above 1
+is refused unless ``allow_unstable``. Overlap-dependent slopes (Hertz, Mindlin) are taken at the
+largest overlap of an elastic impact at ``speed`` and re-checked at every list rebuild against the
+largest current overlap. Divergence (a non-finite value, or a centre inside its partner) is
+checked every ``check_every`` steps and raised as :class:`~dem_edu.errors.SimulationDiverged`
+naming the step and the particle.
+
+Conventions: pairs (i, j) with i < j, n from j to i (:mod:`dem_edu.contact.geometry`); wall w
+is partner id N + w. Units SI.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from dem_edu.contact.geometry import kinematics, pair_constants, wall_kinematics
+from dem_edu.contact.history import carry_history, pair_keys
+from dem_edu.contact.model import ContactModel
+from dem_edu.contact.species import SpeciesTable
+from dem_edu.contact.types import ContactState
+from dem_edu.dem.neighbors import Box, verlet_list
+from dem_edu.dem.particles import Particles
+from dem_edu.dem.walls import Walls
+from dem_edu.errors import (
+    SimulationDiverged,
+    UnstableTimeStepError,
+    require_choice,
+    require_int,
+    require_nonnegative,
+    require_positive,
+    require_vector,
+)
+from dem_edu.integrate import FORCES_ONCE_PER_STEP, step_function
+
+__all__ = ["PairInfo", "Simulation", "StepLimit"]
+
+
+@dataclass(frozen=True)
+class PairInfo:
+    """Constants of K listed contacts, handed to a model factory at each rebuild.
+
+    ``i`` (K,) particle indices; ``j`` (K,) partner indices (a wall: -1); ``species_i``,
+    ``species_j`` (K,) (a wall: -1); ``radius_i``, ``radius_j`` [m] (a wall: inf); ``mass_i``,
+    ``mass_j`` [kg] (a wall: inf); ``R_star`` [m], ``m_star`` [kg] (a wall: a_i, m_i); ``wall``
+    the wall's number, or ``None`` for particle pairs.
+    """
+
+    i: np.ndarray
+    j: np.ndarray
+    species_i: np.ndarray
+    species_j: np.ndarray
+    radius_i: np.ndarray
+    radius_j: np.ndarray
+    mass_i: np.ndarray
+    mass_j: np.ndarray
+    R_star: np.ndarray
+    m_star: np.ndarray
+    wall: int | None = None
+
+
+#: A contact model for a scene: one model (scalar parameters, every pair alike), a species
+#: table (per species pair), or a factory ``f(PairInfo) -> ContactModel`` whose parameters may be
+#: (K,) arrays (for example γ = m* γ_n, LAMMPS's damping per unit effective mass).
+ModelSpec = ContactModel | SpeciesTable | Callable[[PairInfo], ContactModel]
+
+
+def _model_for(spec, info: PairInfo) -> ContactModel:
+    if isinstance(spec, ContactModel):
+        return spec
+    if isinstance(spec, SpeciesTable):
+        return spec.gather(info.species_i, info.species_j)
+    model = spec(info)
+    if not isinstance(model, ContactModel):
+        raise ValueError(f"the model factory returned {model!r}: it must return a ContactModel")
+    return model
+
+
+def _check_spec(name: str, spec) -> None:
+    if not (isinstance(spec, (ContactModel, SpeciesTable)) or callable(spec)):
+        raise ValueError(f"{name} = {spec!r} is not allowed: give a ContactModel, a species table "
+                         "or a function PairInfo -> ContactModel")
+
+
+def _reach(model: ContactModel, R_star) -> np.ndarray | float:
+    """How far beyond touching the model still acts [m]: a liquid bridge's rupture distance."""
+    rupture = getattr(model.cohesion, "rupture_distance", None)
+    return 0.0 if rupture is None else np.asarray(rupture(R_star), dtype=float)
+
+
+def _take_rows(arr: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """arr[rows] for (K,) or column-major (K, c) arrays, one ``np.take`` per column."""
+    if arr.ndim == 1:
+        return np.take(arr, rows)
+    out = np.empty((rows.size, *arr.shape[1:]), dtype=arr.dtype, order="F")
+    for c in range(arr.shape[1]):
+        np.take(arr[:, c], rows, out=out[:, c])
+    return out
+
+
+def _put_rows(arr: np.ndarray, rows: np.ndarray, values) -> None:
+    """arr[rows] = values, one column at a time (``values`` broadcast per column)."""
+    if arr.ndim == 1:
+        arr[rows] = values
+        return
+    values = np.asarray(values)
+    for c in range(arr.shape[1]):
+        arr[rows, c] = values[..., c] if values.ndim else values
+
+
+class _ContactSet:
+    """The listed contacts of one kind (particle pairs, or one wall's candidates): keys,
+    per-row model and constants, and the per-row history (K rows)."""
+
+    def __init__(self, spec, initial: ContactModel):
+        self.spec = spec
+        self.keys = np.zeros(0, dtype=np.int64)
+        self.i = self.j = np.zeros(0, dtype=np.int64)
+        self.model = initial
+        self.per_contact = False
+        self.state = initial.initial_state(0)
+        self.rows = np.zeros(0, dtype=np.int64)          # rows interacting at the last step
+        self.active = np.zeros(0, dtype=bool)            # which of those are still active
+        self._init_rows = tuple(None if e is None else e[0]
+                                for e in _entries(initial.initial_state(1)))
+
+    def rebuild(self, keys, i, j, info: PairInfo) -> np.ndarray:
+        """New list rows: carry the history by key, gather the model's parameters."""
+        model = _model_for(self.spec, info) if keys.size else self.model
+        active = np.zeros(self.keys.size, dtype=bool)
+        active[self.rows[self.active]] = True
+        try:
+            remap = carry_history(self.keys, self.state, keys, model.initial_state,
+                                  active=active)
+        except ValueError as err:       # an interacting pair left the skin within one step
+            raise _Jumped(str(err)) from None
+        self.keys, self.i, self.j, self.model = keys, i, j, model
+        self.per_contact = model.n_contacts is not None
+        self.state = remap.state
+        # the rows interacting before the rebuild, renumbered (their history is carried)
+        old_to_new = np.full(active.size, -1, dtype=np.int64)
+        old_to_new[remap.source[remap.carried]] = np.flatnonzero(remap.carried)
+        kept = old_to_new[self.rows] if self.rows.size else self.rows
+        self.rows = np.sort(kept[kept >= 0])
+        self.active = np.zeros(self.rows.size, dtype=bool)
+        return remap.carried
+
+    def select(self, rows: np.ndarray):
+        """The model and the history of the listed rows ``rows``."""
+        model = self.model.take(rows) if self.per_contact else self.model
+        entries = [None if e is None else _take_rows(e, rows) for e in _entries(self.state)]
+        return model, ContactState(normal=entries[0], parts=tuple(entries[1:]))
+
+    def commit(self, rows: np.ndarray, trial: ContactState, active: np.ndarray) -> None:
+        """Rows that stopped interacting return to the initial history; ``rows`` get ``trial``."""
+        news = _entries(trial) if trial is not None else (None,) * len(self._init_rows)
+        for entry, init, new in zip(_entries(self.state), self._init_rows, news, strict=True):
+            if entry is None:
+                continue
+            _put_rows(entry, self.rows, init)
+            if new is not None:
+                _put_rows(entry, rows, new)
+        self.rows, self.active = rows, active
+
+
+class _Jumped(Exception):
+    """An interacting pair is beyond the new list: some particle moved more than the skin."""
+
+
+def _entries(state: ContactState) -> tuple:
+    return (state.normal, *tuple(state.parts))
+
+
+@dataclass(frozen=True)
+class StepLimit:
+    """The start-up time-step check: ``dt`` [s], ``dt_critical`` [s] (the smallest over every
+    pair kind, damping included, for ``method``), ``dt_over_dt_crit``, ``dt_recommended`` [s],
+    the limiting ``kind`` ("particles" or "wall k") and ``mode`` (normal, tangential, ...)."""
+
+    dt: float
+    dt_critical: float
+    dt_over_dt_crit: float
+    dt_recommended: float
+    kind: str
+    mode: str
+    method: str
+
+
+@dataclass(frozen=True)
+class _Representative:
+    """Pair properties in the form :meth:`ContactModel.modes` reads (arrays over pair kinds)."""
+
+    m_star: np.ndarray
+    R_star: np.ndarray
+    mass_i: np.ndarray
+    mass_j: np.ndarray | None
+    radius_i: np.ndarray
+    radius_j: np.ndarray | None
+
+
+class Simulation:
+    """N particles stepped with a contact model (module docstring).
+
+    Parameters
+    ----------
+    particles : :class:`~dem_edu.dem.particles.Particles`.
+    model : the particle-particle contact model (``ModelSpec``: a ``ContactModel``, a species
+        table, or a factory ``PairInfo -> ContactModel``).
+    walls : a sequence of walls (:mod:`dem_edu.dem.walls`) or a ``Walls``.
+    wall_models : one ``ModelSpec`` for every wall, or a sequence with one per wall (default:
+        ``model``, with m* = m_i and R* = a_i against a wall).
+    box : a :class:`~dem_edu.dem.neighbors.Box` for periodic axes (or ``None``).
+    gravity : (3,) or (2,) [m/s²].
+    dt : time step [s] (default: the models' recommended Δt).
+    method : one of ``FORCES_ONCE_PER_STEP`` (default velocity Verlet).
+    skin : Verlet skin [m] (default 0.2 of the mean diameter, at least the models' reach).
+    speed : the characteristic impact speed [m/s] for overlap-dependent slopes (default from
+        gravity and the height of the packing, sqrt(2 g H), or the largest initial speed).
+    allow_unstable : run Δt above Δt_crit anyway.
+    allow_overlap : accept initial overlaps (refused by default: the start would be violent).
+    neighbor_method : ``"cell"`` or ``"brute"``.
+    check_every : steps between divergence checks (>= 1).
+    rebuild_every : also rebuild the list every this many steps (a test of the history
+        carried across rebuilds; default only when needed).
+    """
+
+    def __init__(self, particles: Particles, model, *, walls=(), wall_models=None,
+                 box: Box | None = None, gravity=(0.0, 0.0, 0.0), dt: float | None = None,
+                 method: str = "velocity_verlet", skin: float | None = None,
+                 speed: float | None = None, allow_unstable: bool = False,
+                 allow_overlap: bool = False, neighbor_method: str = "cell",
+                 check_every: int = 16, rebuild_every: int | None = None):
+        if not isinstance(particles, Particles):
+            raise ValueError(f"particles = {particles!r} is not allowed: build them with "
+                             "dem_edu.dem.particles.particles(...)")
+        self.particles = p = particles
+        self.n = n = p.n
+        _check_spec("model", model)
+        self.walls = walls if isinstance(walls, Walls) else Walls(walls)
+        n_walls = len(self.walls)
+        if wall_models is None or isinstance(wall_models, (ContactModel, SpeciesTable)) or (
+                callable(wall_models)):
+            wall_specs = [model if wall_models is None else wall_models] * n_walls
+        else:
+            wall_specs = list(wall_models)
+            if len(wall_specs) != n_walls:
+                raise ValueError(f"wall_models has {len(wall_specs)} entries: give one model or "
+                                 f"one per wall ({n_walls})")
+        for k, spec in enumerate(wall_specs):
+            _check_spec(f"wall_models[{k}]", spec)
+            if isinstance(spec, SpeciesTable):
+                raise ValueError(f"wall_models[{k}] is a species table: a wall is not a species "
+                                 "pair; give a ContactModel or a function PairInfo -> "
+                                 "ContactModel for the walls (wall_models=...)")
+        self.method = require_choice("method", method, FORCES_ONCE_PER_STEP)
+        self._step = step_function(self.method)
+        g = require_vector("gravity", gravity, (2, 3))
+        self.gravity = np.concatenate([g, [0.0]]) if g.size == 2 else g
+        if p.dim == 2 and self.gravity[2] != 0.0:
+            raise ValueError(f"gravity = {list(gravity)} is not allowed in 2-D: its z component "
+                             "must be 0 (the plane z = 0)")
+        if box is not None and not isinstance(box, Box):
+            box = Box(*box)
+        if box is not None and box.dim != p.dim:
+            raise ValueError(f"box has dim {box.dim}: it must match the particles' dim {p.dim}")
+        self.box = box
+        self.neighbor_method = require_choice("neighbor_method", neighbor_method,
+                                              ("cell", "brute"))
+        self.check_every = require_int("check_every", check_every, minimum=1)
+        self.rebuild_every = None if rebuild_every is None else require_int(
+            "rebuild_every", rebuild_every, minimum=1)
+        self.n_ids = n + n_walls
+        self.radius = np.ascontiguousarray(p.radius)
+        self.mass = np.ascontiguousarray(p.mass)
+        self.inv_mass = 1.0 / self.mass
+        self.inv_inertia = 1.0 / p.inertia
+        self._periodic = [] if box is None else [
+            (int(k), float(box.length[k])) for k in np.flatnonzero(box.periodic)]
+
+        # one representative model per kind, for the reach and the time step
+        self._pair_spec, self._wall_specs = model, wall_specs
+        rep_pairs, rep_walls = self._representatives()
+        pair_model = _model_for(model, rep_pairs)
+        wall_rep_models = [_model_for(s, info) for s, info in zip(wall_specs, rep_walls,
+                                                                   strict=True)]
+        reach = max([float(np.max(_reach(pair_model, rep_pairs.R_star), initial=0.0))] + [
+            float(np.max(_reach(m, info.R_star))) for m, info in zip(
+                wall_rep_models, rep_walls, strict=True)])
+        self.reach = reach
+        if skin is None:
+            skin = max(0.4 * float(np.mean(p.radius)), 1.05 * reach)
+        self.skin = require_nonnegative("skin", skin)
+        if self.skin < reach:
+            raise ValueError(f"skin = {skin!r} is not allowed: a liquid bridge acts up to "
+                             f"{reach:.6g} m beyond contact, so the skin must be at least that "
+                             "(a pair must stay listed until its bridge ruptures)")
+        if speed is None:
+            speed = self._default_speed()
+        self.speed = require_positive("speed", speed)
+
+        self._pairs = _ContactSet(model, pair_model)
+        self._wall_sets = [_ContactSet(s, m) for s, m in zip(wall_specs, wall_rep_models,
+                                                             strict=True)]
+        self.allow_unstable = bool(allow_unstable)
+        self.limit = self._time_step(pair_model, wall_rep_models, rep_pairs, rep_walls, dt)
+        self.dt = self.limit.dt
+        if self.limit.dt_over_dt_crit > 1.0 and not self.allow_unstable:
+            raise UnstableTimeStepError("dt/dt_crit", self.limit.dt_over_dt_crit, 1.0,
+                                        self.limit.dt_critical, self.method)
+        self._rep = (rep_pairs, rep_walls)
+        self._varies = any(_hertz_like(m) or getattr(m.tangential, "stiffness_varies", False)
+                           for m in [pair_model, *wall_rep_models])
+
+        # state: X = (x; phi), V = (v; omega), column-major (2N, 3)
+        self.X = np.zeros((2 * n, 3), order="F")
+        self.V = np.zeros((2 * n, 3), order="F")
+        self.X[:n] = p.x
+        self.V[:n] = p.v
+        self.V[n:] = p.omega
+        self.t = 0.0
+        self.steps = 0
+        self.rebuilds = 0
+        self._list = None
+        self._wall_candidates = [np.zeros(0, dtype=np.int64)] * n_walls
+        self.wall_force = np.zeros((n_walls, 3))
+        self.max_overlap_ratio = 0.0
+        self.n_touching = 0
+        self.n_wall_touching = 0
+        self._initial_overlap_check(allow_overlap)
+        self._dt_spring = 0.0                 # the first evaluation advances no spring
+        self.A = self._accelerations(self.X, self.V, 0.0)
+        if self.method == "leapfrog":         # v_{-1/2}, as dem_edu.integrate.integrate
+            self.V = self.V - 0.5 * self.dt * self.A
+        self._dt_spring = self.dt
+
+    # -- set-up ------------------------------------------------------------------------------
+
+    def _representatives(self) -> tuple[PairInfo, list[PairInfo]]:
+        """The lightest particle of each species, paired with each species and each wall."""
+        p = self.particles
+        present = np.unique(p.species)
+        light = np.array([np.flatnonzero(p.species == s)[np.argmin(p.mass[p.species == s])]
+                          for s in present])       # a loop over the species, not particles
+        a, b = np.meshgrid(light, light, indexing="ij")
+        a, b = a[np.triu_indices(light.size)], b[np.triu_indices(light.size)]
+        counts = np.bincount(p.species)
+        real = (a != b) | (counts[p.species[a]] > 1)     # a species of one particle: no pair
+        a, b = a[real], b[real]
+        R, m = pair_constants(p.radius[a], p.mass[a], p.radius[b], p.mass[b])
+        pairs = PairInfo(i=a, j=b, species_i=p.species[a], species_j=p.species[b],
+                         radius_i=p.radius[a], radius_j=p.radius[b], mass_i=p.mass[a],
+                         mass_j=p.mass[b], R_star=R, m_star=m)
+        walls = [self._wall_info(light, k) for k in range(len(self.walls))]
+        return pairs, walls
+
+    def _wall_info(self, idx: np.ndarray, wall: int) -> PairInfo:
+        p = self.particles
+        inf = np.full(idx.size, np.inf)
+        return PairInfo(i=idx, j=np.full(idx.size, -1), species_i=p.species[idx],
+                        species_j=np.full(idx.size, -1), radius_i=p.radius[idx], radius_j=inf,
+                        mass_i=p.mass[idx], mass_j=inf, R_star=p.radius[idx],
+                        m_star=p.mass[idx], wall=wall)
+
+    def _default_speed(self) -> float:
+        p = self.particles
+        g = float(np.linalg.norm(self.gravity))
+        speeds = [2.0 * float(np.max(np.linalg.norm(p.v, axis=1)))]
+        if g > 0.0:
+            height = float(np.ptp(p.x @ (self.gravity / g))) + 2.0 * float(np.max(p.radius))
+            speeds.append(math.sqrt(2.0 * g * height))
+        return max(max(speeds), 1e-3)
+
+    def _time_step(self, pair_model, wall_models, rep_pairs, rep_walls, dt,
+                   delta=None) -> StepLimit:
+        c = float(np.min(self.particles.inertia / (self.particles.mass *
+                                                   self.particles.radius**2)))
+        kinds = [] if rep_pairs.i.size == 0 else [("particles", pair_model, _Representative(
+            rep_pairs.m_star, rep_pairs.R_star, rep_pairs.mass_i, rep_pairs.mass_j,
+            rep_pairs.radius_i, rep_pairs.radius_j))]
+        kinds += [(f"wall {k}", m, _Representative(info.m_star, info.R_star, info.mass_i, None,
+                                                    info.radius_i, None))
+                  for k, (m, info) in enumerate(zip(wall_models, rep_walls, strict=True))]
+        limits = [(kind, model.time_step(rep, speed=self.speed, method=self.method,
+                                         inertia=c, delta=delta))
+                  for kind, model, rep in kinds]          # a loop over the few pair kinds
+        if not limits:                           # one particle and no walls: no contact
+            if dt is None:
+                raise ValueError("dt = None is not allowed here: no contact can occur (one "
+                                 "particle, no walls), so give the time step dt [s]")
+            dt = require_positive("dt", dt)
+            return StepLimit(dt=dt, dt_critical=math.inf, dt_over_dt_crit=0.0,
+                             dt_recommended=dt, kind="none", mode="none", method=self.method)
+        kind, lim = min(limits, key=lambda kl: kl[1].dt_critical)
+        rec = min(lm.dt_recommended for _, lm in limits)
+        dt = rec if dt is None else require_positive("dt", dt)
+        return StepLimit(dt=dt, dt_critical=lim.dt_critical, dt_over_dt_crit=lim.ratio(dt),
+                         dt_recommended=rec, kind=kind, mode=lim.mode, method=self.method)
+
+    def _initial_overlap_check(self, allow: bool) -> None:
+        vl = verlet_list(self.X[:self.n], self.radius, 0.0, self.box, self.neighbor_method)
+        pairs = vl.pairs
+        if len(pairs) and not allow:
+            i, j = int(pairs.i[0]), int(pairs.j[0])
+            raise ValueError(f"particles {i} and {j} overlap at the start ({len(pairs)} "
+                             "overlapping pairs): place them apart, or pass allow_overlap=True")
+        for k, wall in enumerate(self.walls):
+            c = wall.contacts(self.X[:self.n], self.radius, 0.0)
+            if len(c) and not allow:
+                raise ValueError(f"wall {k} ({wall.describe()}) cuts through particle "
+                                 f"{int(c.index[0])} at the start ({len(c)} particles): move the "
+                                 "wall or the particles, or pass allow_overlap=True")
+
+    # -- the step ----------------------------------------------------------------------------
+
+    def _rebuild(self, x: np.ndarray) -> None:
+        p = self.particles
+        self._list = verlet_list(x, self.radius, self.skin, self.box, self.neighbor_method)
+        pairs = self._list.pairs
+        i, j = pairs.i, pairs.j
+        R, m = pair_constants(self.radius[i], self.mass[i], self.radius[j], self.mass[j])
+        info = PairInfo(i=i, j=j, species_i=p.species[i], species_j=p.species[j],
+                        radius_i=self.radius[i], radius_j=self.radius[j], mass_i=self.mass[i],
+                        mass_j=self.mass[j], R_star=R, m_star=m)
+        s = self._pairs
+        s.rebuild(pair_keys(i, j, self.n_ids) if i.size else np.zeros(0, dtype=np.int64),
+                  i, j, info)
+        s.R_star, s.m_star = R, m
+        reach = _reach(s.model, R)
+        s.cut2 = (self.radius[i] + self.radius[j] + reach) ** 2
+        for k, (wall, ws) in enumerate(zip(self.walls, self._wall_sets, strict=True)):
+            c = wall.contacts(x, self.radius, self.skin)
+            idx = c.index
+            ws.rebuild(pair_keys(idx, np.full(idx.size, self.n + k), self.n_ids) if idx.size
+                       else np.zeros(
+                0, dtype=np.int64), idx, np.full(idx.size, -1), self._wall_info(idx, k))
+            ws.reach = float(np.max(_reach(ws.model, self.radius[idx]))) if idx.size else 0.0
+        self.rebuilds += 1
+        if self._varies and self.steps > 0:
+            self._recheck()
+
+    def _recheck(self) -> None:
+        """Δt against the largest current overlap (overlap-dependent slopes)."""
+        rep_pairs, rep_walls = self._rep
+        delta = max(self.max_overlap_ratio * float(np.min(self.radius)), 0.0)
+        if delta <= 0.0:
+            return
+        models = [_model_for(self._pair_spec, rep_pairs)] + [
+            _model_for(s, info) for s, info in zip(self._wall_specs, rep_walls, strict=True)]
+        lim = self._time_step(models[0], models[1:], rep_pairs, rep_walls, self.dt, delta=delta)
+        if lim.dt_over_dt_crit > 1.0 and not self.allow_unstable:
+            raise UnstableTimeStepError("dt/dt_crit", lim.dt_over_dt_crit, 1.0, lim.dt_critical,
+                                        self.method)
+
+    def _separations(self, x_cols, i, j) -> np.ndarray:
+        """x_i - x_j (K, 3) column-major, minimum image on periodic axes."""
+        d = np.empty((i.size, 3), order="F")
+        for c in range(3):
+            col = d[:, c]
+            np.take(x_cols[c], i, out=col)
+            col -= np.take(x_cols[c], j)
+        for k, L in self._periodic:
+            col = d[:, k]
+            col -= L * np.rint(col / L)
+        return d
+
+    def _accelerations(self, X: np.ndarray, V: np.ndarray, t: float) -> np.ndarray:
+        n = self.n
+        x = X[:n]
+        forced = self.rebuild_every is not None and self._dt_spring and (
+            self.steps % self.rebuild_every == 0)
+        if self._list is None or forced or self._list.needs_rebuild(x):
+            try:
+                self._rebuild(x)
+            except _Jumped:
+                raise SimulationDiverged(
+                    f"the run diverged at step {self.steps + 1} (t = {t:.6g} s): a pair that was "
+                    f"interacting moved beyond the skin ({self.skin:.3g} m) in one step; reduce "
+                    "dt", self.steps + 1, None) from None
+        x_cols = [np.ascontiguousarray(x[:, c]) for c in range(3)]
+        v_cols = [np.ascontiguousarray(V[:n, c]) for c in range(3)]
+        w_cols = [np.ascontiguousarray(V[n:, c]) for c in range(3)]
+        F = np.zeros((n, 3), order="F")
+        T = np.zeros((n, 3), order="F")
+        worst = 0.0
+
+        s = self._pairs
+        if s.i.size:
+            d = self._separations(x_cols, s.i, s.j)
+            r2 = d[:, 0] * d[:, 0]
+            r2 += d[:, 1] * d[:, 1]
+            r2 += d[:, 2] * d[:, 2]
+            rows = np.flatnonzero(r2 < s.cut2)
+        else:
+            rows = np.zeros(0, dtype=np.int64)
+        if rows.size:
+            i, j = np.take(s.i, rows), np.take(s.j, rows)
+            model, state = s.select(rows)
+            kin = kinematics(_take_rows(d, rows), _gather(v_cols, i), _gather(w_cols, i),
+                             np.take(self.radius, i), None, None, _gather(v_cols, j),
+                             _gather(w_cols, j), np.take(self.radius, j), None,
+                             R_star=np.take(s.R_star, rows), m_star=np.take(s.m_star, rows))
+            out = model.forces(kin, state, self._dt_spring)
+            s.commit(rows, out.state, out.active)
+            self.n_touching = int(np.count_nonzero(kin.delta > 0.0))
+            worst = float(np.max(kin.delta / np.minimum(kin.a_i, kin.a_j)))
+            for c in range(3):
+                f = out.force_i[:, c]
+                F[:, c] += np.bincount(i, f, minlength=n)
+                F[:, c] -= np.bincount(j, f, minlength=n)
+                T[:, c] += np.bincount(i, out.torque_i[:, c], minlength=n)
+                T[:, c] += np.bincount(j, out.torque_j[:, c], minlength=n)
+        else:
+            s.commit(rows, None, np.zeros(0, dtype=bool))
+            self.n_touching = 0
+
+        n_wall = 0
+        for k, (wall, ws) in enumerate(zip(self.walls, self._wall_sets, strict=True)):
+            force = np.zeros(3)
+            rows = np.zeros(0, dtype=np.int64)
+            if ws.i.size:
+                cand = ws.i
+                c = wall.contacts(_gather(x_cols, cand), np.take(self.radius, cand), ws.reach)
+                rows = c.index                    # rows of the candidate list
+            if not rows.size:
+                ws.commit(rows, None, np.zeros(0, dtype=bool))
+            else:
+                idx = np.take(cand, rows)
+                model, state = ws.select(rows)
+                kin = wall_kinematics(_gather(x_cols, idx), _gather(v_cols, idx),
+                                      _gather(w_cols, idx), np.take(self.radius, idx),
+                                      np.take(self.mass, idx), c.point, c.n, c.v_wall)
+                out = model.forces(kin, state, self._dt_spring)
+                ws.commit(rows, out.state, out.active)
+                n_wall += int(np.count_nonzero(kin.delta > 0.0))
+                if rows.size:
+                    worst = max(worst, float(np.max(kin.delta / kin.a_i)))
+                for col in range(3):
+                    f = out.force_i[:, col]
+                    F[:, col] += np.bincount(idx, f, minlength=n)
+                    T[:, col] += np.bincount(idx, out.torque_i[:, col], minlength=n)
+                    force[col] = -float(np.sum(f))
+            self.wall_force[k] = force
+        self.n_wall_touching = n_wall
+        self.max_overlap_ratio = worst
+
+        A = np.empty((2 * n, 3), order="F")
+        for c in range(3):
+            A[:n, c] = F[:, c] * self.inv_mass
+            A[:n, c] += self.gravity[c]
+            A[n:, c] = T[:, c] * self.inv_inertia
+        return A
+
+    def step(self, n_steps: int = 1) -> None:
+        """Advance ``n_steps`` steps of Δt (divergence checked every ``check_every`` steps)."""
+        n_steps = require_int("n_steps", n_steps, minimum=0)
+        for _ in range(n_steps):
+            with np.errstate(over="ignore", invalid="ignore"):
+                self.X, self.V, self.A = self._step(self.X, self.V, self.A, self._accel,
+                                                    self.t, self.dt)
+            self.steps += 1
+            self.t = self.steps * self.dt
+            if self.steps % self.check_every == 0:
+                self.check()
+
+    def _accel(self, X, V, t):
+        return self._accelerations(X, V, t)
+
+    def check(self) -> None:
+        """Raise :class:`SimulationDiverged` naming the step and particle of a non-finite
+        state, or of a centre inside its partner (δ >= the smaller radius)."""
+        if not math.isfinite(float(np.sum(self.A)) + float(np.sum(self.V))):
+            bad = ~np.all(np.isfinite(self.V), axis=1) | ~np.all(np.isfinite(self.A), axis=1)
+            k = int(np.flatnonzero(bad)[0]) % self.n
+            raise SimulationDiverged(f"the run diverged by step {self.steps} (t = {self.t:.6g} "
+                                     f"s): particle {k} has a non-finite velocity or "
+                                     "acceleration; reduce dt", self.steps, k)
+        if self.max_overlap_ratio >= 1.0:
+            raise SimulationDiverged(f"the run diverged by step {self.steps} (t = {self.t:.6g} "
+                                     f"s): an overlap reached {self.max_overlap_ratio:.3g} of a "
+                                     "radius (a centre inside its partner); reduce dt or stiffen "
+                                     "the contact", self.steps, None)
+
+    # -- what a measurement reads ------------------------------------------------------------
+
+    @property
+    def x(self) -> np.ndarray:
+        """Positions (N, 3) [m] (unwrapped on periodic axes)."""
+        return self.X[:self.n]
+
+    @property
+    def v(self) -> np.ndarray:
+        """Velocities (N, 3) [m/s] at the current step (leapfrog: v_{n+1/2} + a Δt/2)."""
+        if self.method == "leapfrog":
+            return self.V[:self.n] + 0.5 * self.dt * self.A[:self.n]
+        return self.V[:self.n]
+
+    @property
+    def omega(self) -> np.ndarray:
+        """Angular velocities (N, 3) [rad/s]."""
+        if self.method == "leapfrog":
+            return self.V[self.n:] + 0.5 * self.dt * self.A[self.n:]
+        return self.V[self.n:]
+
+    @property
+    def dt_over_dt_crit(self) -> float:
+        """Δt/Δt_crit of the start-up check."""
+        return self.limit.dt_over_dt_crit
+
+    def kinetic_energy(self) -> tuple[float, float]:
+        """(translational, rotational) kinetic energy [J]."""
+        v, w = self.v, self.omega
+        return (0.5 * float(np.sum(self.mass * np.einsum("ij,ij->i", v, v))),
+                0.5 * float(np.sum(self.particles.inertia * np.einsum("ij,ij->i", w, w))))
+
+
+def _gather(cols, idx) -> np.ndarray:
+    """(M, 3) column-major rows ``idx`` of the three contiguous component arrays ``cols``."""
+    out = np.empty((idx.size, 3), order="F")
+    for c in range(3):
+        np.take(cols[c], idx, out=out[:, c])
+    return out
+
+
+def _hertz_like(model: ContactModel) -> bool:
+    """True when the normal slope depends on the overlap (the law's stiffness takes delta)."""
+    law = model.normal
+    try:
+        k1 = law.stiffness(R_star=1e-3, m_star=1e-6, speed=1.0, delta=1e-6)
+        k2 = law.stiffness(R_star=1e-3, m_star=1e-6, speed=1.0, delta=4e-6)
+    except TypeError:
+        return False
+    return bool(np.any(np.asarray(k1) != np.asarray(k2)))
