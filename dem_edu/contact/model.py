@@ -149,6 +149,27 @@ def take_parameters(obj, index: np.ndarray):
     return dataclasses.replace(obj, **{name: np.take(value, index) for name, value in fields})
 
 
+def _rows_of(obj, index: np.ndarray, m: int):
+    """A copy of ``obj`` with every (m,) array attribute, constructor fields and the values
+    derived from them when it was built (such as 1/mu_s), gathered at ``index``; unchecked.
+    Derived flags ("damped", "mu_d differs") stay those of the whole table: true for a subset
+    that lacks the feature, they select a path that gives the same numbers."""
+    attrs = vars(obj)
+    arrays = {name: np.take(value, index, mode="clip") for name, value in attrs.items()
+              if isinstance(value, np.ndarray) and value.ndim == 1 and value.shape[0] == m}
+    if not arrays:
+        return obj
+    return _shallow(obj, {**attrs, **arrays})
+
+
+def _shallow(obj, attrs: dict):
+    """A new instance of ``obj``'s (frozen dataclass) type holding ``attrs``, without running
+    its constructor's checks (the per-step path: the values come from a checked object)."""
+    out = object.__new__(type(obj))
+    out.__dict__.update(attrs)
+    return out
+
+
 def _check_part(name: str, part) -> None:
     for attr in ("has_history", "initial_history", "apply"):
         if not hasattr(part, attr):
@@ -240,6 +261,19 @@ class ContactModel:
                              "the parameter table")
         return ContactModel(take_parameters(self.normal, index),
                             **{name: take_parameters(part, index) for name, part in self._parts})
+
+    def rows(self, index) -> ContactModel:
+        """The per-step :meth:`take`: this per-contact model restricted to its own rows
+        ``index`` (K,) ints in [0, M) (a neighbour list's interacting rows), **unchecked** (the
+        rows of a checked model are checked; ``mode="clip"`` gathers). A scalar model is
+        returned as it is."""
+        m = self._m
+        if m is None:
+            return self
+        index = np.asarray(index)
+        parts = tuple((name, _rows_of(part, index, m)) for name, part in self._parts)
+        return _shallow(self, {**vars(self), **dict(parts), "normal": _rows_of(
+            self.normal, index, m), "_parts": parts, "_m": int(index.size)})
 
     def forces(self, kin: Kinematics, state: ContactState, dt: float) -> ContactForces:
         r"""F_i = f_n n + Σ parts' forces; τ_k = Σ(-a'_k n × F_part) + parts' couples.

@@ -118,13 +118,19 @@ def _reach(model: ContactModel, R_star) -> np.ndarray | float:
     return 0.0 if rupture is None else np.asarray(rupture(R_star), dtype=float)
 
 
+def _take(arr: np.ndarray, index: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """arr[index] by ``np.take`` in ``"clip"`` mode: the engine's indices are valid by
+    construction, and the default ``"raise"`` mode buffers ``out`` (about twice the time)."""
+    return np.take(arr, index, out=out, mode="clip")
+
+
 def _take_rows(arr: np.ndarray, rows: np.ndarray) -> np.ndarray:
-    """arr[rows] for (K,) or column-major (K, c) arrays, one ``np.take`` per column."""
+    """arr[rows] for (K,) or column-major (K, c) arrays, one gather per column."""
     if arr.ndim == 1:
-        return np.take(arr, rows)
+        return _take(arr, rows)
     out = np.empty((rows.size, *arr.shape[1:]), dtype=arr.dtype, order="F")
     for c in range(arr.shape[1]):
-        np.take(arr[:, c], rows, out=out[:, c])
+        _take(arr[:, c], rows, out=out[:, c])
     return out
 
 
@@ -177,7 +183,7 @@ class _ContactSet:
 
     def select(self, rows: np.ndarray):
         """The model and the history of the listed rows ``rows``."""
-        model = self.model.take(rows) if self.per_contact else self.model
+        model = self.model.rows(rows) if self.per_contact else self.model
         entries = [None if e is None else _take_rows(e, rows) for e in _entries(self.state)]
         return model, ContactState(normal=entries[0], parts=tuple(entries[1:]))
 
@@ -457,6 +463,15 @@ class Simulation:
         s.R_star, s.m_star = R, m
         reach = _reach(s.model, R)
         s.cut2 = (self.radius[i] + self.radius[j] + reach) ** 2
+        # periodic images: fixed while the list is valid (every listed pair is far closer than
+        # L/2, and positions are never wrapped), so the shift is found once per list and only
+        # the few rows that cross a boundary are corrected per step
+        s.shifts = []
+        for k, L in self._periodic:
+            d = x[i, k] - x[j, k]
+            image = np.rint(d / L)
+            crossing = np.flatnonzero(image)
+            s.shifts.append((k, crossing, -L * image[crossing]))
         for k, (wall, ws) in enumerate(zip(self.walls, self._wall_sets, strict=True)):
             c = wall.contacts(x, self.radius, self.skin)
             idx = c.index
@@ -481,16 +496,16 @@ class Simulation:
             raise UnstableTimeStepError("dt/dt_crit", lim.dt_over_dt_crit, 1.0, lim.dt_critical,
                                         self.method)
 
-    def _separations(self, x_cols, i, j) -> np.ndarray:
-        """x_i - x_j (K, 3) column-major, minimum image on periodic axes."""
-        d = np.empty((i.size, 3), order="F")
+    def _separations(self, x_cols, s) -> np.ndarray:
+        """x_i - x_j (K, 3) column-major of the listed pairs, minimum image on periodic axes
+        (the list's own image shifts, found at the rebuild)."""
+        d = np.empty((s.i.size, 3), order="F")
         for c in range(3):
             col = d[:, c]
-            np.take(x_cols[c], i, out=col)
-            col -= np.take(x_cols[c], j)
-        for k, L in self._periodic:
-            col = d[:, k]
-            col -= L * np.rint(col / L)
+            _take(x_cols[c], s.i, out=col)
+            col -= _take(x_cols[c], s.j)
+        for k, rows, shift in s.shifts:
+            d[rows, k] += shift
         return d
 
     def _accelerations(self, X: np.ndarray, V: np.ndarray, t: float) -> np.ndarray:
@@ -498,7 +513,7 @@ class Simulation:
         x = X[:n]
         forced = self.rebuild_every is not None and self._dt_spring and (
             self.steps % self.rebuild_every == 0)
-        if self._list is None or forced or self._list.needs_rebuild(x):
+        if self._list is None or forced or self._list.needs_rebuild(x, unwrapped=True):
             try:
                 self._rebuild(x)
             except _Jumped:
@@ -515,7 +530,7 @@ class Simulation:
 
         s = self._pairs
         if s.i.size:
-            d = self._separations(x_cols, s.i, s.j)
+            d = self._separations(x_cols, s)
             r2 = d[:, 0] * d[:, 0]
             r2 += d[:, 1] * d[:, 1]
             r2 += d[:, 2] * d[:, 2]
@@ -523,12 +538,12 @@ class Simulation:
         else:
             rows = np.zeros(0, dtype=np.int64)
         if rows.size:
-            i, j = np.take(s.i, rows), np.take(s.j, rows)
+            i, j = _take(s.i, rows), _take(s.j, rows)
             model, state = s.select(rows)
             kin = kinematics(_take_rows(d, rows), _gather(v_cols, i), _gather(w_cols, i),
-                             np.take(self.radius, i), None, None, _gather(v_cols, j),
-                             _gather(w_cols, j), np.take(self.radius, j), None,
-                             R_star=np.take(s.R_star, rows), m_star=np.take(s.m_star, rows))
+                             _take(self.radius, i), None, None, _gather(v_cols, j),
+                             _gather(w_cols, j), _take(self.radius, j), None,
+                             R_star=_take(s.R_star, rows), m_star=_take(s.m_star, rows))
             out = model.forces(kin, state, self._dt_spring)
             s.commit(rows, out.state, out.active)
             self.n_touching = int(np.count_nonzero(kin.delta > 0.0))
@@ -549,16 +564,16 @@ class Simulation:
             rows = np.zeros(0, dtype=np.int64)
             if ws.i.size:
                 cand = ws.i
-                c = wall.contacts(_gather(x_cols, cand), np.take(self.radius, cand), ws.reach)
+                c = wall.contacts(_gather(x_cols, cand), _take(self.radius, cand), ws.reach)
                 rows = c.index                    # rows of the candidate list
             if not rows.size:
                 ws.commit(rows, None, np.zeros(0, dtype=bool))
             else:
-                idx = np.take(cand, rows)
+                idx = _take(cand, rows)
                 model, state = ws.select(rows)
                 kin = wall_kinematics(_gather(x_cols, idx), _gather(v_cols, idx),
-                                      _gather(w_cols, idx), np.take(self.radius, idx),
-                                      np.take(self.mass, idx), c.point, c.n, c.v_wall)
+                                      _gather(w_cols, idx), _take(self.radius, idx),
+                                      _take(self.mass, idx), c.point, c.n, c.v_wall)
                 out = model.forces(kin, state, self._dt_spring)
                 ws.commit(rows, out.state, out.active)
                 n_wall += int(np.count_nonzero(kin.delta > 0.0))
@@ -647,7 +662,7 @@ def _gather(cols, idx) -> np.ndarray:
     """(M, 3) column-major rows ``idx`` of the three contiguous component arrays ``cols``."""
     out = np.empty((idx.size, 3), order="F")
     for c in range(3):
-        np.take(cols[c], idx, out=out[:, c])
+        _take(cols[c], idx, out=out[:, c])
     return out
 
 

@@ -181,9 +181,11 @@ class VerletList:
         """The largest displacement max_k |x_k - x_ref,k| [m] since the list was built."""
         return math.sqrt(self._max_displacement2(x))
 
-    def needs_rebuild(self, x) -> bool:
-        """True when some particle has moved more than skin/2 since the list was built."""
-        return self._max_displacement2(x) > (0.5 * self.skin) ** 2
+    def needs_rebuild(self, x, unwrapped: bool = False) -> bool:
+        """True when some particle has moved more than skin/2 since the list was built.
+        ``unwrapped``: positions are never wrapped into the box, so x - x_ref is the
+        displacement itself and the minimum image is skipped (an engine's own positions)."""
+        return self._max_displacement2(x, unwrapped) > (0.5 * self.skin) ** 2
 
     def updated(self, x, a) -> VerletList:
         """This list if it is still valid at ``x``, else a new one built at ``x`` (radii ``a``)."""
@@ -191,13 +193,14 @@ class VerletList:
             return self
         return verlet_list(x, a, self.skin, self.box, method=self.method)
 
-    def _max_displacement2(self, x) -> float:
+    def _max_displacement2(self, x, unwrapped: bool = False) -> float:
         x = np.asarray(x, dtype=float)
         if x.shape != self.x_ref.shape:
             raise ValueError(f"x has shape {x.shape}: it must have the list's shape "
                              f"{self.x_ref.shape}")
         d = x - self.x_ref
-        _minimum_image(d, self.box)
+        if not unwrapped:
+            _minimum_image(d, self.box)
         r2 = np.einsum("ij,ij->i", d, d)
         worst = float(r2.max())
         if not math.isfinite(worst):
