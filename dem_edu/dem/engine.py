@@ -49,7 +49,7 @@ from dem_edu.contact.history import carry_history, pair_keys
 from dem_edu.contact.model import ContactModel
 from dem_edu.contact.species import SpeciesTable
 from dem_edu.contact.types import ContactState
-from dem_edu.dem.neighbors import Box, verlet_list
+from dem_edu.dem.neighbors import Box, Pairs, VerletList, verlet_list
 from dem_edu.dem.particles import Particles
 from dem_edu.dem.walls import Walls
 from dem_edu.errors import (
@@ -63,7 +63,7 @@ from dem_edu.errors import (
 )
 from dem_edu.integrate import FORCES_ONCE_PER_STEP, step_function
 
-__all__ = ["PairInfo", "Simulation", "StepLimit"]
+__all__ = ["Contacts", "PairInfo", "Simulation", "StepLimit"]
 
 
 @dataclass(frozen=True)
@@ -181,6 +181,13 @@ class _ContactSet:
         self.active = np.zeros(self.rows.size, dtype=bool)
         return remap.carried
 
+    def restore(self, keys, i, j, info: PairInfo, state: ContactState, rows, active) -> None:
+        """The list of a checkpoint: its rows, history and last interacting rows as saved."""
+        self.model = _model_for(self.spec, info) if keys.size else self.model
+        self.keys, self.i, self.j = keys, i, j
+        self.per_contact = self.model.n_contacts is not None
+        self.state, self.rows, self.active = state, rows, active
+
     def select(self, rows: np.ndarray):
         """The model and the history of the listed rows ``rows``."""
         model = self.model.rows(rows) if self.per_contact else self.model
@@ -205,6 +212,29 @@ class _Jumped(Exception):
 
 def _entries(state: ContactState) -> tuple:
     return (state.normal, *tuple(state.parts))
+
+
+@dataclass(frozen=True)
+class Contacts:
+    """The interacting contacts of one force evaluation (touching, or a bridge within reach).
+
+    Particle pairs, M of them: ``i``, ``j`` (M,) indices (i < j); ``force`` (M, 3) the force on
+    i by j [N]; ``branch`` (M, 3) x_i - x_j [m] (minimum image); ``delta`` (M,) overlaps [m].
+    Walls, K: ``wall`` (K,) wall numbers; ``wall_i`` (K,) particles; ``wall_force`` (K, 3) the
+    force on the particle [N]; ``wall_branch`` (K, 3) x_i - q, q the wall's contact point [m];
+    ``wall_delta`` (K,) [m].
+    """
+
+    i: np.ndarray
+    j: np.ndarray
+    force: np.ndarray
+    branch: np.ndarray
+    delta: np.ndarray
+    wall: np.ndarray
+    wall_i: np.ndarray
+    wall_force: np.ndarray
+    wall_branch: np.ndarray
+    wall_delta: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -449,17 +479,39 @@ class Simulation:
     # -- the step ----------------------------------------------------------------------------
 
     def _rebuild(self, x: np.ndarray) -> None:
-        p = self.particles
+        """A new Verlet list at ``x``, the walls' candidates, the history carried by key."""
         self._list = verlet_list(x, self.radius, self.skin, self.box, self.neighbor_method)
-        pairs = self._list.pairs
-        i, j = pairs.i, pairs.j
+        walls = [wall.contacts(x, self.radius, self.skin).index for wall in self.walls]
+        self._install(self._list.x_ref, self._list.pairs.i, self._list.pairs.j, walls)
+        self.rebuilds += 1
+        if self._varies and self.steps > 0:
+            self._recheck()
+
+    def _install(self, x: np.ndarray, i: np.ndarray, j: np.ndarray, walls: list,
+                 states: list | None = None) -> None:
+        """Everything a list needs, computed from the positions ``x`` at which it was built:
+        pair constants, per-contact models, cut-offs, periodic images; then the history carried
+        by key (``states`` None) or restored from a checkpoint (``states``: one
+        (state, rows, active) per contact set)."""
+        p = self.particles
         R, m = pair_constants(self.radius[i], self.mass[i], self.radius[j], self.mass[j])
         info = PairInfo(i=i, j=j, species_i=p.species[i], species_j=p.species[j],
                         radius_i=self.radius[i], radius_j=self.radius[j], mass_i=self.mass[i],
                         mass_j=self.mass[j], R_star=R, m_star=m)
         s = self._pairs
-        s.rebuild(pair_keys(i, j, self.n_ids) if i.size else np.zeros(0, dtype=np.int64),
-                  i, j, info)
+        sets = [s, *self._wall_sets]
+        keys = [pair_keys(i, j, self.n_ids) if i.size else np.zeros(0, dtype=np.int64)]
+        infos = [info]
+        for k, idx in enumerate(walls):
+            keys.append(pair_keys(idx, np.full(idx.size, self.n + k), self.n_ids) if idx.size
+                        else np.zeros(0, dtype=np.int64))
+            infos.append(self._wall_info(idx, k))
+        for k, (cs, key, inf) in enumerate(zip(sets, keys, infos, strict=True)):
+            jj = j if k == 0 else np.full(inf.i.size, -1)
+            if states is None:
+                cs.rebuild(key, inf.i, jj, inf)
+            else:
+                cs.restore(key, inf.i, jj, inf, *states[k])
         s.R_star, s.m_star = R, m
         reach = _reach(s.model, R)
         s.cut2 = (self.radius[i] + self.radius[j] + reach) ** 2
@@ -468,20 +520,11 @@ class Simulation:
         # the few rows that cross a boundary are corrected per step
         s.shifts = []
         for k, L in self._periodic:
-            d = x[i, k] - x[j, k]
-            image = np.rint(d / L)
+            image = np.rint((x[i, k] - x[j, k]) / L)
             crossing = np.flatnonzero(image)
             s.shifts.append((k, crossing, -L * image[crossing]))
-        for k, (wall, ws) in enumerate(zip(self.walls, self._wall_sets, strict=True)):
-            c = wall.contacts(x, self.radius, self.skin)
-            idx = c.index
-            ws.rebuild(pair_keys(idx, np.full(idx.size, self.n + k), self.n_ids) if idx.size
-                       else np.zeros(
-                0, dtype=np.int64), idx, np.full(idx.size, -1), self._wall_info(idx, k))
+        for ws, idx in zip(self._wall_sets, walls, strict=True):
             ws.reach = float(np.max(_reach(ws.model, self.radius[idx]))) if idx.size else 0.0
-        self.rebuilds += 1
-        if self._varies and self.steps > 0:
-            self._recheck()
 
     def _recheck(self) -> None:
         """Δt against the largest current overlap (overlap-dependent slopes)."""
@@ -540,12 +583,14 @@ class Simulation:
         if rows.size:
             i, j = _take(s.i, rows), _take(s.j, rows)
             model, state = s.select(rows)
-            kin = kinematics(_take_rows(d, rows), _gather(v_cols, i), _gather(w_cols, i),
+            branch = _take_rows(d, rows)
+            kin = kinematics(branch, _gather(v_cols, i), _gather(w_cols, i),
                              _take(self.radius, i), None, None, _gather(v_cols, j),
                              _gather(w_cols, j), _take(self.radius, j), None,
                              R_star=_take(s.R_star, rows), m_star=_take(s.m_star, rows))
             out = model.forces(kin, state, self._dt_spring)
             s.commit(rows, out.state, out.active)
+            pair_contacts = (i, j, out.force_i, branch, kin.delta)
             self.n_touching = int(np.count_nonzero(kin.delta > 0.0))
             worst = float(np.max(kin.delta / np.minimum(kin.a_i, kin.a_j)))
             for c in range(3):
@@ -557,6 +602,8 @@ class Simulation:
         else:
             s.commit(rows, None, np.zeros(0, dtype=bool))
             self.n_touching = 0
+            pair_contacts = None
+        wall_contacts = []
 
         n_wall = 0
         for k, (wall, ws) in enumerate(zip(self.walls, self._wall_sets, strict=True)):
@@ -576,6 +623,7 @@ class Simulation:
                                       _take(self.mass, idx), c.point, c.n, c.v_wall)
                 out = model.forces(kin, state, self._dt_spring)
                 ws.commit(rows, out.state, out.active)
+                wall_contacts.append((k, idx, out.force_i, c.point, kin.delta))
                 n_wall += int(np.count_nonzero(kin.delta > 0.0))
                 if rows.size:
                     worst = max(worst, float(np.max(kin.delta / kin.a_i)))
@@ -587,6 +635,7 @@ class Simulation:
             self.wall_force[k] = force
         self.n_wall_touching = n_wall
         self.max_overlap_ratio = worst
+        self._contacts = (pair_contacts, wall_contacts)
 
         A = np.empty((2 * n, 3), order="F")
         for c in range(3):
@@ -625,6 +674,79 @@ class Simulation:
                                      "radius (a centre inside its partner); reduce dt or stiffen "
                                      "the contact", self.steps, None)
 
+    # -- checkpoint ----------------------------------------------------------------------------
+
+    def checkpoint(self) -> dict[str, np.ndarray]:
+        """The dynamic state as named arrays (no objects): positions, velocities and
+        accelerations, the Verlet list (its pairs, skin and reference positions), every contact
+        set's candidates, history and last interacting rows, and the counters. With the same
+        scene, :meth:`restore` continues bit for bit (:mod:`dem_edu.dem.output` writes them)."""
+        out = {"X": self.X, "V": self.V, "A": self.A, "radius": self.radius, "mass": self.mass,
+               "counters": np.array([self.steps, self.rebuilds], dtype=np.int64),
+               "reals": np.array([self.t, self._dt_spring, self.max_overlap_ratio, self.dt,
+                                  self.skin])}
+        if self._list is not None:
+            out.update(list_x_ref=self._list.x_ref, list_i=self._list.pairs.i,
+                       list_j=self._list.pairs.j)
+        for k, cs in enumerate([self._pairs, *self._wall_sets]):
+            out[f"set{k}_i"] = cs.i
+            out[f"set{k}_rows"] = cs.rows
+            out[f"set{k}_active"] = cs.active
+            for e, entry in enumerate(_entries(cs.state)):
+                if entry is not None:
+                    out[f"set{k}_state{e}"] = entry
+        return out
+
+    def restore(self, arrays) -> None:
+        """Continue from :meth:`checkpoint` arrays of a run of the same scene (same particles,
+        walls, Δt and skin: checked, ``ValueError`` naming what differs)."""
+        for name, mine in (("radius", self.radius), ("mass", self.mass)):
+            theirs = np.asarray(arrays[name])
+            if theirs.shape != mine.shape or not np.array_equal(theirs, mine):
+                raise ValueError(f"the checkpoint's {name} differs from this scene's "
+                                 f"({theirs.size} particles, this scene {mine.size}): restart "
+                                 "the same scene")
+        reals = np.asarray(arrays["reals"])
+        for name, k, mine in (("dt", 3, self.dt), ("skin", 4, self.skin)):
+            if reals[k] != mine:
+                raise ValueError(f"the checkpoint's {name} = {reals[k]!r} differs from this "
+                                 f"run's {mine!r}: restart with the same {name}")
+        n_sets = 1 + len(self._wall_sets)
+        if f"set{n_sets}_i" in arrays or f"set{n_sets - 1}_i" not in arrays:
+            raise ValueError("the checkpoint has a different number of walls: restart the same "
+                             "scene")
+        self.X = np.asfortranarray(arrays["X"])
+        self.V = np.asfortranarray(arrays["V"])
+        self.A = np.asfortranarray(arrays["A"])
+        self.steps, self.rebuilds = (int(v) for v in arrays["counters"])
+        self.t, self._dt_spring, self.max_overlap_ratio = (float(v) for v in reals[:3])
+        if "list_x_ref" not in arrays:
+            self._list = None
+            return
+        x_ref = np.array(arrays["list_x_ref"])
+        x_ref.setflags(write=False)
+        i, j = (np.array(arrays[k], dtype=np.int64) for k in ("list_i", "list_j"))
+        for arr in (i, j):
+            arr.setflags(write=False)
+        pairs = Pairs(i=i, j=j, n_particles=self.n, skin=self.skin,
+                      cutoff=2.0 * float(np.max(self.radius)) + self.skin,
+                      method=self.neighbor_method)
+        self._list = VerletList(pairs=pairs, x_ref=x_ref, skin=self.skin, box=self.box,
+                                method=self.neighbor_method)
+        states = []
+        walls = []
+        for k, cs in enumerate([self._pairs, *self._wall_sets]):
+            template = _entries(cs.model.initial_state(0))
+            entries = [None if t is None else np.asfortranarray(
+                np.array(arrays[f"set{k}_state{e}"])) for e, t in enumerate(template)]
+            state = ContactState(normal=entries[0], parts=tuple(entries[1:]))
+            states.append((state, np.array(arrays[f"set{k}_rows"], dtype=np.int64),
+                           np.array(arrays[f"set{k}_active"], dtype=bool)))
+            if k:
+                walls.append(np.array(arrays[f"set{k}_i"], dtype=np.int64))
+        self._install(x_ref, i, j, walls, states=states)
+        self._contacts = (None, [])
+
     # -- what a measurement reads ------------------------------------------------------------
 
     @property
@@ -645,6 +767,25 @@ class Simulation:
         if self.method == "leapfrog":
             return self.V[self.n:] + 0.5 * self.dt * self.A[self.n:]
         return self.V[self.n:]
+
+    def contacts(self) -> Contacts:
+        """The contacts of the last force evaluation (at the current positions)."""
+        pairs, walls = self._contacts
+        z3 = np.zeros((0, 3), order="F")
+        zi = np.zeros(0, dtype=np.int64)
+        if pairs is None:
+            pairs = (zi, zi, z3, z3, np.zeros(0))
+        i, j, f, d, delta = pairs
+        if walls:
+            w_id = np.concatenate([np.full(c[1].size, c[0]) for c in walls])
+            w_i = np.concatenate([c[1] for c in walls])
+            w_f = np.concatenate([c[2] for c in walls])
+            w_b = self.x[w_i] - np.concatenate([c[3] for c in walls])
+            w_delta = np.concatenate([c[4] for c in walls])
+        else:
+            w_id, w_i, w_f, w_b, w_delta = zi, zi, z3, z3, np.zeros(0)
+        return Contacts(i=i, j=j, force=f, branch=d, delta=delta, wall=w_id, wall_i=w_i,
+                        wall_force=w_f, wall_branch=w_b, wall_delta=w_delta)
 
     @property
     def dt_over_dt_crit(self) -> float:
