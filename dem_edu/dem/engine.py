@@ -121,7 +121,7 @@ def _reach(model: ContactModel, R_star) -> np.ndarray | float:
 def _take(arr: np.ndarray, index: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
     """arr[index] by ``np.take`` in ``"clip"`` mode: the engine's indices are valid by
     construction, and the default ``"raise"`` mode buffers ``out`` (about twice the time)."""
-    return np.take(arr, index, out=out, mode="clip")
+    return arr.take(index, None, out, "clip")
 
 
 def _take_rows(arr: np.ndarray, rows: np.ndarray) -> np.ndarray:
