@@ -246,3 +246,63 @@ def test_bad_scenes_are_refused_with_clear_messages():
     p2 = particles([[0, 0, 0], [3 * A, 0, 0]], A, density=RHO, species=[0, 1])
     with pytest.raises(ValueError, match="species"):
         Simulation(p2, table)
+
+
+def test_a_sphere_dropped_on_a_belt_ends_rolling_at_two_sevenths_of_its_speed():
+    # angular momentum about the contact point is conserved while it slides: in the belt's
+    # frame v' = -V becomes rolling at (5/7) v', so in the ground frame v = V - (5/7) V
+    belt_speed = 0.2
+    law = linear_from_restitution(0.3, 2e-4, MASS).law
+    model = ContactModel(law, tangential=TangentialFriction(k=2 / 7 * law.k, mu_s=0.5))
+    p = particles([[0.0, 0.0, A * (1 + 1e-6)]], A, density=RHO)
+    sim = Simulation(p, model, walls=[Plane((0, 0, 0), (0, 0, 1), velocity=(belt_speed, 0, 0))],
+                     gravity=(0, 0, -9.81))
+    sim.step(int(0.03 / sim.dt))         # sliding ends after (2/7) V / (mu g) = 0.012 s
+    v, w = sim.v[0], sim.omega[0]
+    assert abs(v[0] / (2 / 7 * belt_speed) - 1.0) <= 0.01, v
+    assert abs((v[0] - w[1] * A) / belt_speed - 1.0) <= 1e-3      # contact point moves with it
+
+
+def test_species_pairs_use_their_own_model_and_the_mixed_one_for_unlike_pairs():
+    soft, hard = (ContactModel(LinearNormal(k=k)) for k in (1e3, 9e3))
+    mixed = ContactModel(LinearNormal(k=4e3))
+    table = species_table([[soft, mixed], [mixed, hard]])
+    m_star = MASS / 2
+    for species, k in (([0, 0], 1e3), ([0, 1], 4e3), ([1, 1], 9e3)):
+        speed, dt = 0.1, 2e-7
+        p = particles([[0, 0, 2 * A + 1e-9], [0, 0, 0]], A, density=RHO, species=species,
+                      v=[[0, 0, -speed], [0, 0, speed]])
+        sim = Simulation(p, table, dt=dt)
+        touching = 0
+        for _ in range(4000):
+            sim.step()
+            touching += sim.n_touching
+        t_c = math.pi * math.sqrt(m_star / k)              # undamped linear contact
+        assert abs(touching * dt / t_c - 1.0) <= 0.01, (species, touching * dt, t_c)
+        assert abs(sim.v[0, 2] - speed) <= 1e-4 * speed      # elastic: e = 1 to O(dt²)
+
+
+def test_two_dimensional_runs_stay_in_the_plane_and_match_the_3d_collision():
+    model = _frictional(e=0.6)
+    out = []
+    for dim in (2, 3):
+        x = [[0.3 * A, 2 * A + 1e-9], [0.0, 0.0]]
+        v = [[0.05, -0.3], [0.0, 0.3]]
+        if dim == 3:
+            x = [[0.3 * A, 0.0, 2 * A + 1e-9], [0.0, 0.0, 0.0]]
+            v = [[0.05, 0.0, -0.3], [0.0, 0.0, 0.3]]
+        sim = Simulation(particles(x, A, density=RHO, v=v), model)
+        sim.step(400)
+        out.append(sim)
+    flat, full = out
+    assert np.all(flat.x[:, 2] == 0.0) and np.all(flat.omega[:, :2] == 0.0)
+    # the 2-D plane x-y is the 3-D plane x-z: y and z swap, and the spin axis with them
+    assert np.allclose(flat.v[:, [0, 1]], full.v[:, [0, 2]], rtol=0, atol=1e-12)
+    assert np.allclose(flat.omega[:, 2], -full.omega[:, 1], rtol=0, atol=1e-9)
+    assert abs(flat.omega[0, 2]) > 0.0                   # friction spun them
+
+
+def test_a_box_smaller_than_two_cutoffs_is_refused():
+    box = Box(lo=[0, 0, 0], hi=[3 * A, 3 * A, 3 * A], periodic=[True, True, True])
+    with pytest.raises(ValueError, match="box length"):
+        Simulation(particles([[A, A, A]], A, density=RHO), _frictional(), box=box, dt=1e-6)

@@ -567,8 +567,7 @@ class Simulation:
         x_cols = [np.ascontiguousarray(x[:, c]) for c in range(3)]
         v_cols = [np.ascontiguousarray(V[:n, c]) for c in range(3)]
         w_cols = [np.ascontiguousarray(V[n:, c]) for c in range(3)]
-        F = np.zeros((n, 3), order="F")
-        T = np.zeros((n, 3), order="F")
+        on = []        # (particles, force on them, torque on them) of every contact kind
         worst = 0.0
 
         s = self._pairs
@@ -593,12 +592,8 @@ class Simulation:
             pair_contacts = (i, j, out.force_i, branch, kin.delta)
             self.n_touching = int(np.count_nonzero(kin.delta > 0.0))
             worst = float(np.max(kin.delta / np.minimum(kin.a_i, kin.a_j)))
-            for c in range(3):
-                f = out.force_i[:, c]
-                F[:, c] += np.bincount(i, f, minlength=n)
-                F[:, c] -= np.bincount(j, f, minlength=n)
-                T[:, c] += np.bincount(i, out.torque_i[:, c], minlength=n)
-                T[:, c] += np.bincount(j, out.torque_j[:, c], minlength=n)
+            on.append((i, out.force_i, out.torque_i))
+            on.append((j, -out.force_i, out.torque_j))
         else:
             s.commit(rows, None, np.zeros(0, dtype=bool))
             self.n_touching = 0
@@ -627,21 +622,26 @@ class Simulation:
                 n_wall += int(np.count_nonzero(kin.delta > 0.0))
                 if rows.size:
                     worst = max(worst, float(np.max(kin.delta / kin.a_i)))
-                for col in range(3):
-                    f = out.force_i[:, col]
-                    F[:, col] += np.bincount(idx, f, minlength=n)
-                    T[:, col] += np.bincount(idx, out.torque_i[:, col], minlength=n)
-                    force[col] = -float(np.sum(f))
+                on.append((idx, out.force_i, out.torque_i))
+                force = -out.force_i.sum(axis=0)
             self.wall_force[k] = force
         self.n_wall_touching = n_wall
         self.max_overlap_ratio = worst
         self._contacts = (pair_contacts, wall_contacts)
 
+        # one bincount per component over every contact (engine_speed.md item 1)
         A = np.empty((2 * n, 3), order="F")
+        if on:
+            idx = np.concatenate([o[0] for o in on])
         for c in range(3):
-            A[:n, c] = F[:, c] * self.inv_mass
+            if on:
+                F = np.bincount(idx, np.concatenate([o[1][:, c] for o in on]), minlength=n)
+                T = np.bincount(idx, np.concatenate([o[2][:, c] for o in on]), minlength=n)
+            else:
+                F = T = np.zeros(n)
+            np.multiply(F, self.inv_mass, out=A[:n, c])
             A[:n, c] += self.gravity[c]
-            A[n:, c] = T[:, c] * self.inv_inertia
+            np.multiply(T, self.inv_inertia, out=A[n:, c])
         return A
 
     def step(self, n_steps: int = 1) -> None:
