@@ -18,7 +18,7 @@ from dem_edu.contact.tangential import RollingResistance, TangentialFriction
 from dem_edu.dem.engine import Simulation
 from dem_edu.dem.neighbors import Box
 from dem_edu.dem.particles import particles
-from dem_edu.dem.walls import Plane
+from dem_edu.dem.walls import Cylinder, Plane
 from dem_edu.errors import SimulationDiverged, UnstableTimeStepError
 
 A, RHO = 1e-3, 2500.0
@@ -80,17 +80,37 @@ def test_momentum_is_conserved_and_energy_does_not_grow_in_a_periodic_gas():
     sim = Simulation(p, _frictional(), box=box, skin=0.3 * A)
     m = p.mass[:, None]
     p0 = np.sum(m * sim.v, axis=0)
-    e0 = sum(sim.kinetic_energy())
+    e0 = sum(sim.kinetic_energy()) + sim.stored_energy()
     touched = 0
+    energy = []
     for _ in range(600):
         sim.step()
         touched += sim.n_touching
         p1 = np.sum(m * sim.v, axis=0)
         assert np.max(np.abs(p1 - p0)) <= 1e-12 * np.sum(m[:, 0] * np.linalg.norm(v, axis=1))
+        energy.append(sum(sim.kinetic_energy()) + sim.stored_energy())
     assert touched > 0                          # collisions happened
-    e1 = sum(sim.kinetic_energy())
-    assert e1 < e0                              # dissipative collisions, between contacts
+    energy = np.array(energy)
+    # dissipative contacts: the total never rises above the start beyond velocity Verlet's
+    # bounded energy oscillation during a contact, O((omega dt)^2) ~ 1e-3 here
+    assert np.all(energy <= e0 * (1 + 1e-3)) and energy[-1] < 0.99 * e0
     assert sim.rebuilds > 1
+
+
+def test_elastic_frictionless_collisions_keep_the_total_energy():
+    x, a, v, w = _gas(spacing=2.1 * A, speed=3.0)
+    box = Box(lo=[0, 0, 0], hi=[4 * 2.1 * A] * 3, periodic=[True] * 3)
+    law = linear_from_restitution(1.0, 2e-5, MASS / 2).law
+    sim = Simulation(particles(x, a, density=RHO, v=v), ContactModel(law), box=box,
+                     skin=0.3 * A)
+    e0 = sum(sim.kinetic_energy())
+    energy, touching = [], 0
+    for _ in range(600):
+        sim.step()
+        touching += sim.n_touching
+        energy.append(sum(sim.kinetic_energy()) + sim.stored_energy())
+    assert touching > 100
+    assert np.max(np.abs(np.array(energy) / e0 - 1.0)) <= 1e-3   # bounded, no drift
 
 
 def _rotation(seed=3):
@@ -306,3 +326,19 @@ def test_a_box_smaller_than_two_cutoffs_is_refused():
     box = Box(lo=[0, 0, 0], hi=[3 * A, 3 * A, 3 * A], periodic=[True, True, True])
     with pytest.raises(ValueError, match="box length"):
         Simulation(particles([[A, A, A]], A, density=RHO), _frictional(), box=box, dt=1e-6)
+
+
+def test_a_sphere_settles_at_the_bottom_of_a_drum():
+    R = 10 * A
+    law = linear_from_restitution(0.3, 1e-4, MASS).law
+    model = ContactModel(law, tangential=TangentialFriction(k=2 / 7 * law.k, gamma=law.gamma,
+                                                            mu_s=0.5))
+    drum = Cylinder((0, 0, 0), (0, 1, 0), radius=R, inside=True)
+    p = particles([[0.0, 0.0, -(R - A) + 0.01 * A]], A, density=RHO)
+    sim = Simulation(p, model, walls=[drum], gravity=(0, 0, -9.81))
+    sim.step(int(40 * 1e-4 / sim.dt))                   # 40 contact times
+    x = sim.x[0]
+    sag = MASS * 9.81 / law.k                            # the static overlap m g / k
+    assert abs(x[0]) <= 1e-9 * A                         # at the bottom
+    assert abs(-x[2] - (R - A + sag)) <= 1e-3 * sag, (x, R - A + sag)
+    assert abs(sim.wall_force[0, 2] + MASS * 9.81) <= 1e-6 * MASS * 9.81   # it carries m g

@@ -3,6 +3,7 @@ Ctrl-C keeps the frames done, budgets refused before the run."""
 
 from __future__ import annotations
 
+import json
 import math
 import re
 
@@ -64,8 +65,12 @@ def test_a_checkpoint_of_another_scene_is_refused(tmp_path):
 
 def test_frames_are_recorded_and_read_back_without_pickle(tmp_path):
     sim = _scene()
-    res = output.run(sim, 250, every=100, out=tmp_path / "frames.npz")
+    res = output.run(sim, 250, every=100, out=tmp_path / "frames.npz",
+                     summary=tmp_path / "summary.json")
     frames = output.load_frames(res.path)
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["steps"] == 250 and summary["n"] == sim.n and summary["frames"] == 4
+    assert summary["dt_over_dt_crit"] == pytest.approx(sim.dt / sim.limit.dt_critical)
     assert frames["t"].shape == (4,) and frames["x"].shape == (4, sim.n, 3)
     assert list(frames["step"]) == [0, 100, 200, 250]
     assert np.array_equal(frames["x"][-1], sim.x)
@@ -73,7 +78,7 @@ def test_frames_are_recorded_and_read_back_without_pickle(tmp_path):
     assert frames["kinetic"][-1] == pytest.approx(0.5 * np.sum(sim.mass * np.sum(v * v, 1)),
                                                   rel=1e-12)
     assert not res.interrupted
-    assert [p.name for p in tmp_path.iterdir()] == ["frames.npz"]       # nothing half-written
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["frames.npz", "summary.json"]
 
 
 def test_ctrl_c_keeps_the_frames_done(tmp_path, monkeypatch):

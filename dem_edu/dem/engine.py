@@ -798,6 +798,37 @@ class Simulation:
         return (0.5 * float(np.sum(self.mass * np.einsum("ij,ij->i", v, v))),
                 0.5 * float(np.sum(self.particles.inertia * np.einsum("ij,ij->i", w, w))))
 
+    def stored_energy(self) -> float:
+        """Energy stored in the interacting contacts' springs now [J] (the models' own
+        :meth:`~dem_edu.contact.model.ContactModel.stored_energy`; cohesion not counted)."""
+        pairs, walls = self._contacts
+        total = 0.0
+        kinds = []
+        if pairs is not None:
+            kinds.append((self._pairs, pairs[4], _take(self._pairs.R_star, self._pairs.rows)))
+        for k, idx, _, _, delta in walls:
+            kinds.append((self._wall_sets[k], delta, _take(self.radius, idx)))
+        for cs, delta, R_star in kinds:
+            model, state = cs.select(cs.rows)
+            total += float(np.sum(model.stored_energy(delta, R_star, state)))
+        return total
+
+    def potential_energy(self) -> float:
+        """Gravitational potential energy -Σ m g·x [J] (zero at the origin)."""
+        return -float(np.sum(self.mass * (self.x @ self.gravity)))
+
+    def summary(self) -> dict:
+        """The run's figures for a summary JSON (numbers only)."""
+        kinetic, rotational = self.kinetic_energy()
+        return {"n": self.n, "dim": self.particles.dim, "steps": self.steps, "t": self.t,
+                "dt": self.dt, "method": self.method, "dt_critical": self.limit.dt_critical,
+                "dt_over_dt_crit": self.limit.dt_over_dt_crit, "limiting": self.limit.kind,
+                "mode": self.limit.mode, "skin": self.skin, "rebuilds": self.rebuilds,
+                "kinetic": kinetic, "rotational": rotational,
+                "contacts_per_atom": 2.0 * self.n_touching / self.n,
+                "wall_contacts": self.n_wall_touching,
+                "wall_force": self.wall_force.tolist()}
+
 
 def _gather(cols, idx) -> np.ndarray:
     """(M, 3) column-major rows ``idx`` of the three contiguous component arrays ``cols``."""

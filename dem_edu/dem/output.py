@@ -128,10 +128,11 @@ def _stack(frames: list[dict], sim: Simulation) -> dict:
     return out
 
 
-def run(sim: Simulation, n_steps: int, *, every: int = 100, out=None, progress: bool = False,
-        max_memory: float = MAX_MEMORY) -> RunResult:
+def run(sim: Simulation, n_steps: int, *, every: int = 100, out=None, summary=None,
+        progress: bool = False, max_memory: float = MAX_MEMORY) -> RunResult:
     """Step ``sim`` ``n_steps`` times, recording a frame every ``every`` steps (and the start),
-    written to ``out`` (a .npz path) at the end or when interrupted (module docstring)."""
+    written to ``out`` (a .npz path) at the end or when interrupted (module docstring), and
+    :meth:`~dem_edu.dem.engine.Simulation.summary` to ``summary`` (a .json path) if given."""
     n_steps = require_int("n_steps", n_steps, minimum=1)
     every = require_int("every", every, minimum=1)
     n_frames = 1 + math.ceil(n_steps / every)
@@ -162,6 +163,9 @@ def run(sim: Simulation, n_steps: int, *, every: int = 100, out=None, progress: 
             bar.close()
     stacked = _stack(frames, sim)
     path = None if out is None else write_npz(out, stacked)
+    if summary is not None:
+        write_json(summary, {**sim.summary(), "interrupted": interrupted,
+                             "frames": len(frames)})
     return RunResult(frames=stacked, interrupted=interrupted, path=path)
 
 

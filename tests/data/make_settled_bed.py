@@ -4,10 +4,11 @@ input of the Love-Weber test in tests/test_dem_measure.py; positions only, no ex
 Run:  python tests/data/make_settled_bed.py   (about a minute)
 
 Spheres of radius 0.4-0.5 mm (uniform), density 2500 kg/m^3, placed by random sequential
-addition (no overlaps) in a periodic 8 x 8 mm column between 0.5 and 30 mm, poured onto a floor
+addition (no overlaps) in a periodic 4.5 x 4.5 mm column between 0.5 and 60 mm, poured onto a floor
 under gravity with a linear spring-dashpot (e = 0.2, t_c = 2e-4 s), friction mu = 0.5 and
-rolling resistance mu_r = 0.1 (without it a sphere on top rolls on for ever), and stepped
-until the kinetic energy per sphere is below 1e-8 m g d.
+rolling and torsion resistance mu_r = mu_o = 0.1 (without them a sphere on top rolls or
+spins on for ever), and stepped until the translational kinetic energy per sphere is below
+1e-8 m g d.
 """
 
 from __future__ import annotations
@@ -19,13 +20,13 @@ import numpy as np
 
 from dem_edu.contact.model import ContactModel
 from dem_edu.contact.parameters import linear_from_restitution
-from dem_edu.contact.tangential import RollingResistance, TangentialFriction
+from dem_edu.contact.tangential import RollingResistance, TangentialFriction, TorsionResistance
 from dem_edu.dem.engine import Simulation
 from dem_edu.dem.neighbors import Box
 from dem_edu.dem.particles import particles
 from dem_edu.dem.walls import Plane
 
-A, RHO, L, N = 0.5e-3, 2500.0, 8e-3, 300
+A, RHO, L, N = 0.5e-3, 2500.0, 4.5e-3, 300
 MASS = 4.0 / 3.0 * math.pi * A**3 * RHO
 
 
@@ -34,7 +35,8 @@ def model() -> ContactModel:
     law = linear_from_restitution(0.2, 2e-4, MASS / 2).law
     k_t = 2 / 7 * law.k
     return ContactModel(law, tangential=TangentialFriction(k=k_t, gamma=law.gamma, mu_s=0.5),
-                        rolling=RollingResistance(k=k_t, gamma=law.gamma, mu_s=0.1))
+                        rolling=RollingResistance(k=k_t, gamma=law.gamma, mu_s=0.1),
+                        torsion=TorsionResistance(k=k_t, gamma=law.gamma, mu_s=0.1))
 
 
 def pour(seed: int = 11) -> tuple[np.ndarray, np.ndarray]:
@@ -44,7 +46,7 @@ def pour(seed: int = 11) -> tuple[np.ndarray, np.ndarray]:
     x = np.empty((0, 3))
     while x.shape[0] < N:                      # set-up only: one candidate at a time
         k = x.shape[0]
-        c = np.array([rng.uniform(0, L), rng.uniform(0, L), rng.uniform(a[k], 30e-3)])
+        c = np.array([rng.uniform(0, L), rng.uniform(0, L), rng.uniform(a[k], 60e-3)])
         d = x - c
         d[:, :2] -= L * np.rint(d[:, :2] / L)
         if np.all(np.sum(d * d, axis=1) > (a[:k] + a[k] + 1e-5) ** 2):
@@ -59,10 +61,10 @@ def main() -> None:
                      box=box, gravity=(0, 0, -9.81), dt=1e-5)
     for _ in range(240):
         sim.step(250)
-        ke = sum(sim.kinetic_energy()) / (N * MASS * 9.81 * 2 * A)
+        ke = sim.kinetic_energy()[0] / (N * MASS * 9.81 * 2 * A)
         if ke < 1e-8:
             break
-    print(f"{sim.steps} steps, kinetic energy per sphere {ke:.3g} m g d")
+    print(f"{sim.steps} steps, translational kinetic energy per sphere {ke:.3g} m g d")
     out = Path(__file__).with_name("settled_bed.npz")
     np.savez(out, x=sim.x, radius=a, box_length=L)
 
