@@ -342,3 +342,19 @@ def test_a_sphere_settles_at_the_bottom_of_a_drum():
     assert abs(x[0]) <= 1e-9 * A                         # at the bottom
     assert abs(-x[2] - (R - A + sag)) <= 1e-3 * sag, (x, R - A + sag)
     assert abs(sim.wall_force[0, 2] + MASS * 9.81) <= 1e-6 * MASS * 9.81   # it carries m g
+
+
+@pytest.mark.parametrize("alpha", [0.1, 0.3, 0.6])
+def test_local_damping_returns_the_half_cycle_speed_of_theory(alpha):
+    # outward the spring acts as (1 + a) k, inward as (1 - a) k: v1/v0 = sqrt((1 - a)/(1 + a))
+    law = LinearNormal(k=1e3)
+    p = particles([[0.0, 0.0, A * (1 + 1e-9)]], A, density=RHO, v=[[0.0, 0.0, -0.1]])
+    sim = Simulation(p, ContactModel(law), walls=[Plane((0, 0, 0), (0, 0, 1))],
+                     local_damping=alpha, dt=math.pi * math.sqrt(MASS / 1e3) / 2000)
+    sim.step(2600)
+    assert sim.n_wall_touching == 0 and sim.v[0, 2] > 0.0      # rebounded, free again
+    want = math.sqrt((1 - alpha) / (1 + alpha))
+    assert abs(sim.v[0, 2] / 0.1 / want - 1.0) <= 2e-3, (sim.v[0, 2] / 0.1, want)
+    with pytest.raises(ValueError, match="local_damping"):
+        Simulation(p, ContactModel(law), walls=[Plane((0, 0, 0), (0, 0, 1))],
+                   local_damping=1.0)

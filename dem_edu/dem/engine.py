@@ -288,6 +288,11 @@ class Simulation:
     check_every : steps between divergence checks (>= 1).
     rebuild_every : also rebuild the list every this many steps (a test of the history
         carried across rebuilds; default only when needed).
+    local_damping : Cundall's local (non-viscous) damping α in [0, 1) for quasi-static runs
+        (Cundall 1987; the PFC/YADE convention): each component of a particle's unbalanced
+        force F (contacts plus gravity) and torque T becomes F - α|F| sign(v) (T - α|T|
+        sign(ω)). A half-cycle of a linear spring then returns sqrt((1 - α)/(1 + α)) of its
+        speed. Default 0 (off): a dynamic run.
     """
 
     def __init__(self, particles: Particles, model, *, walls=(), wall_models=None,
@@ -295,7 +300,8 @@ class Simulation:
                  method: str = "velocity_verlet", skin: float | None = None,
                  speed: float | None = None, allow_unstable: bool = False,
                  allow_overlap: bool = False, neighbor_method: str = "cell",
-                 check_every: int = 16, rebuild_every: int | None = None):
+                 check_every: int = 16, rebuild_every: int | None = None,
+                 local_damping: float = 0.0):
         if not isinstance(particles, Particles):
             raise ValueError(f"particles = {particles!r} is not allowed: build them with "
                              "dem_edu.dem.particles.particles(...)")
@@ -333,6 +339,11 @@ class Simulation:
         self.neighbor_method = require_choice("neighbor_method", neighbor_method,
                                               ("cell", "brute"))
         self.check_every = require_int("check_every", check_every, minimum=1)
+        alpha = float(local_damping) if isinstance(local_damping, (int, float)) else math.nan
+        if not 0.0 <= alpha < 1.0:
+            raise ValueError(f"local_damping = {local_damping!r} is not allowed: Cundall's "
+                             "alpha must be in [0, 1)")
+        self.local_damping = alpha
         self.rebuild_every = None if rebuild_every is None else require_int(
             "rebuild_every", rebuild_every, minimum=1)
         self.n_ids = n + n_walls
@@ -639,8 +650,14 @@ class Simulation:
                 T = np.bincount(idx, np.concatenate([o[2][:, c] for o in on]), minlength=n)
             else:
                 F = T = np.zeros(n)
-            np.multiply(F, self.inv_mass, out=A[:n, c])
-            A[:n, c] += self.gravity[c]
+            if self.local_damping:                     # Cundall: F - alpha |F| sign(v)
+                F = F + self.mass * self.gravity[c]
+                F -= self.local_damping * np.abs(F) * np.sign(V[:n, c])
+                T = T - self.local_damping * np.abs(T) * np.sign(V[n:, c])
+                np.multiply(F, self.inv_mass, out=A[:n, c])
+            else:
+                np.multiply(F, self.inv_mass, out=A[:n, c])
+                A[:n, c] += self.gravity[c]
             np.multiply(T, self.inv_inertia, out=A[n:, c])
         return A
 
