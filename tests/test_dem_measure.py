@@ -57,32 +57,54 @@ def test_love_weber_through_a_stack_equals_the_weight_above_in_every_slab():
         assert abs(sigma - avg) <= 1e-4 * 4 * MASS * G / L**2, (lo, sigma, avg)
 
 
-def test_a_settled_bed_carries_the_weight_above_each_slab():
-    bed = np.load(DATA / "settled_bed.npz", allow_pickle=False)
+def _bed_module():
     import importlib.util
     spec = importlib.util.spec_from_file_location("make_bed", DATA / "make_settled_bed.py")
     make = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(make)
+    return make
+
+
+def test_a_settled_bed_carries_the_weight_above_each_slab():
+    make = _bed_module()
+    bed = np.load(DATA / "settled_bed.npz", allow_pickle=False)
     L = float(bed["box_length"])
     box = Box(lo=[0, 0, 0], hi=[L, L, 1.0], periodic=[True, True, False])
-    sim = Simulation(particles(bed["x"], bed["radius"], density=RHO), make.model(),
-                     walls=[Plane((0, 0, 0), (0, 0, 1))], box=box, gravity=(0, 0, -G),
-                     dt=1e-5, allow_overlap=True, local_damping=make.LOCAL_DAMPING)
-    sim.step(1500)                                       # the springs take up the load again
-    assert sim.kinetic_energy()[0] < 1e-8 * sim.n * MASS * G * 2 * A       # at rest
+
+    def scene(**kw):
+        return Simulation(particles(bed["x"], bed["radius"], density=RHO), make.model(),
+                          walls=[Plane((0, 0, 0), (0, 0, 1))], box=box, gravity=(0, 0, -G),
+                          dt=make.DT, allow_overlap=True, **kw)
+
+    quiet = scene(local_damping=make.LOCAL_DAMPING)
+    quiet.step(2000)                                     # the springs take up the load again
+    sim = scene()                                        # then undamped: no external forces
+    sim.restore(quiet.checkpoint())
+    sim.step(2000)
     d = 2 * A
     top = float(np.max(sim.x[:, 2]))
     edges = np.arange(0.0, top - 2 * d - d, d)           # floor to two diameters below the top
-    assert edges.size >= 4
+    assert edges.size >= 5
     mids = 0.5 * (edges[:-1] + edges[1:])
-    sigma, weight = [], []
-    for _ in range(10):                                  # time average over 10 frames
-        sim.step(50)
+    sigma, weight, slab, floor = [], [], [], []
+    for _ in range(80):                                  # time average: the bed rings a little
+        sim.step(25)
         sigma.append([measure.love_weber_stress(sim, axis=2, lo=lo, hi=hi)[2, 2]
                       for lo, hi in zip(edges[:-1], edges[1:], strict=True)])
         weight.append(measure.weight_above(sim, mids))
-    ratio = np.mean(sigma, axis=0) / np.mean(weight, axis=0)
-    assert np.all(np.abs(ratio - 1.0) <= 0.02), ratio
+        slab.append([np.mean(measure.weight_above(sim, np.linspace(lo, hi, 2001)))
+                     for lo, hi in zip(edges[:-1], edges[1:], strict=True)])
+        floor.append(-sim.wall_force[0, 2] / (np.sum(sim.mass) * G))
+    sigma = np.mean(sigma, axis=0)
+    assert abs(np.mean(floor) - 1.0) <= 1e-3            # the floor carries the whole weight
+    # the exact statement: a slab's sigma_zz is the slab average of the weight above
+    assert np.all(np.abs(sigma / np.mean(slab, axis=0) - 1.0) <= 2e-3)
+    # and, where the packing is disordered, the weight above the slab's mid-plane; the flat
+    # floor layers the bed: the bottom spheres' centres sit at z = a < d/2, below the first
+    # slab's mid-plane, so there the slab average exceeds the mid-plane value
+    ratio = sigma / np.mean(weight, axis=0)
+    assert np.all(np.abs(ratio[1:] - 1.0) <= 0.02), ratio
+    assert ratio[0] > 1.0, ratio
 
 
 def test_solid_fraction_and_velocity_profiles_from_geometry():

@@ -292,7 +292,8 @@ class Simulation:
         (Cundall 1987; the PFC/YADE convention): each component of a particle's unbalanced
         force F (contacts plus gravity) and torque T becomes F - α|F| sign(v) (T - α|T|
         sign(ω)). A half-cycle of a linear spring then returns sqrt((1 - α)/(1 + α)) of its
-        speed. Default 0 (off): a dynamic run.
+        speed; loading, the spring acts as (1 + α) k, so the critical step is divided by
+        sqrt(1 + α). Default 0 (off): a dynamic run.
     """
 
     def __init__(self, particles: Particles, model, *, walls=(), wall_models=None,
@@ -468,10 +469,14 @@ class Simulation:
             return StepLimit(dt=dt, dt_critical=math.inf, dt_over_dt_crit=0.0,
                              dt_recommended=dt, kind="none", mode="none", method=self.method)
         kind, lim = min(limits, key=lambda kl: kl[1].dt_critical)
-        rec = min(lm.dt_recommended for _, lm in limits)
+        # Cundall's local damping stiffens a spring to (1 + alpha) k while it is loaded
+        stiffer = math.sqrt(1.0 + self.local_damping)
+        crit = lim.dt_critical / stiffer
+        rec = min(lm.dt_recommended for _, lm in limits) / stiffer
         dt = rec if dt is None else require_positive("dt", dt)
-        return StepLimit(dt=dt, dt_critical=lim.dt_critical, dt_over_dt_crit=lim.ratio(dt),
-                         dt_recommended=rec, kind=kind, mode=lim.mode, method=self.method)
+        return StepLimit(dt=dt, dt_critical=crit, dt_over_dt_crit=dt / crit if crit > 0 else
+                         math.inf, dt_recommended=rec, kind=kind, mode=lim.mode,
+                         method=self.method)
 
     def _initial_overlap_check(self, allow: bool) -> None:
         vl = verlet_list(self.X[:self.n], self.radius, 0.0, self.box, self.neighbor_method)

@@ -1,14 +1,16 @@
 """Writes settled_bed.npz: the positions and radii of a poured, settled, polydisperse bed (the
 input of the Love-Weber test in tests/test_dem_measure.py; positions only, no expected values).
 
-Run:  python tests/data/make_settled_bed.py   (about a minute)
+Run:  python tests/data/make_settled_bed.py   (a few minutes)
 
 Spheres of radius 0.4-0.5 mm (uniform), density 2500 kg/m^3, placed by random sequential
-addition (no overlaps) in a periodic 4.5 x 4.5 mm column between 0.5 and 60 mm, poured onto a floor
-under gravity with a linear spring-dashpot (e = 0.2, t_c = 2e-4 s), friction mu = 0.5 and
-rolling and torsion resistance mu_r = mu_o = 0.1 (without them a sphere on top rolls or
-spins on for ever), and stepped until the translational kinetic energy per sphere is below
-1e-8 m g d.
+addition (no overlaps) in a periodic 4.5 x 4.5 mm column between their radius and 30 mm,
+poured onto a floor under gravity with a linear spring-dashpot (e = 0.2, t_c = 2e-4 s),
+friction mu = 0.5 and rolling and torsion resistance mu_r = mu_o = 0.1, for 20 000 steps of
+1e-5 s (falling and packing), then brought to rest with Cundall's local damping (alpha = 0.7,
+the quasi-static practice: a frictional bed otherwise creeps for seconds) for 8000 steps of
+4e-6 s (at 1e-5 s the damped bed of many contacts per sphere went unstable although each
+contact alone is stable).
 """
 
 from __future__ import annotations
@@ -27,6 +29,9 @@ from dem_edu.dem.particles import particles
 from dem_edu.dem.walls import Plane
 
 A, RHO, L, N = 0.5e-3, 2500.0, 4.5e-3, 300
+LOCAL_DAMPING = 0.7            # Cundall's alpha for the rest phase (and the test)
+DT_POUR = 1e-5                 # t_c/20 for the pour
+DT = 4e-6                      # t_c/50 for the damped rest (and the test)
 MASS = 4.0 / 3.0 * math.pi * A**3 * RHO
 
 
@@ -46,7 +51,7 @@ def pour(seed: int = 11) -> tuple[np.ndarray, np.ndarray]:
     x = np.empty((0, 3))
     while x.shape[0] < N:                      # set-up only: one candidate at a time
         k = x.shape[0]
-        c = np.array([rng.uniform(0, L), rng.uniform(0, L), rng.uniform(a[k], 60e-3)])
+        c = np.array([rng.uniform(0, L), rng.uniform(0, L), rng.uniform(a[k], 30e-3)])
         d = x - c
         d[:, :2] -= L * np.rint(d[:, :2] / L)
         if np.all(np.sum(d * d, axis=1) > (a[:k] + a[k] + 1e-5) ** 2):
@@ -57,14 +62,16 @@ def pour(seed: int = 11) -> tuple[np.ndarray, np.ndarray]:
 def main() -> None:
     x, a = pour()
     box = Box(lo=[0, 0, 0], hi=[L, L, 1.0], periodic=[True, True, False])
-    sim = Simulation(particles(x, a, density=RHO), model(), walls=[Plane((0, 0, 0), (0, 0, 1))],
-                     box=box, gravity=(0, 0, -9.81), dt=1e-5)
-    for _ in range(240):
-        sim.step(250)
-        ke = sim.kinetic_energy()[0] / (N * MASS * 9.81 * 2 * A)
-        if ke < 1e-8:
-            break
-    print(f"{sim.steps} steps, translational kinetic energy per sphere {ke:.3g} m g d")
+    floor = [Plane((0, 0, 0), (0, 0, 1))]
+    sim = Simulation(particles(x, a, density=RHO), model(), walls=floor, box=box,
+                     gravity=(0, 0, -9.81), dt=DT_POUR)
+    sim.step(20000)                            # the pour: falling and packing, undamped
+    sim = Simulation(particles(sim.x, a, density=RHO), model(), walls=floor, box=box,
+                     gravity=(0, 0, -9.81), dt=DT, allow_overlap=True,
+                     local_damping=LOCAL_DAMPING)
+    sim.step(8000)                             # quasi-static rest: Cundall's local damping
+    ke = sim.kinetic_energy()[0] / (N * MASS * 9.81 * 2 * A)
+    print(f"{sim.steps} damped steps, translational kinetic energy per sphere {ke:.3g} m g d")
     out = Path(__file__).with_name("settled_bed.npz")
     np.savez(out, x=sim.x, radius=a, box_length=L)
 
