@@ -23,9 +23,11 @@ within one run count on a shared machine. ``contacts_per_atom`` is 2 x touching 
 / N (LAMMPS's ``compute contact/atom``), the floor's contacts reported separately.
 ``peak_memory_mb`` is this process's maximum resident set size (LAMMPS runs in a child).
 
-``--brute-n`` also times the brute-force neighbour search at that N (the reference search of
-the lesson) over the first ``--brute-steps`` steps from the lattice, against the cell list on
-the same steps. ``--scaling FIGURE`` runs N = 1e3, 8e3, 3.2e4, 1e5 (each in a child process,
+``--brute-n`` also times the engine with the brute-force neighbour search at that N (the
+reference search of the lesson) against the cell list: both settle ``--settle`` steps, then
+``--brute-steps`` steps are timed with a rebuild forced every 10 steps, and the two
+trajectories are compared (the same pairs give the same numbers: ``same_trajectory``).
+``--scaling FIGURE`` runs N = 1e3, 8e3, 3.2e4, 1e5 (each in a child process,
 for its own peak memory; ``--scaling-settle`` and ``--scaling-steps``) and writes the figure:
 speed and memory against N.
 
@@ -48,6 +50,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 import lammps_settle as ls  # noqa: E402  (the LAMMPS half and the shared scene)
+import numpy as np  # noqa: E402
 
 SCALING_N = (1000, 8000, 32000, 100000)
 
@@ -136,16 +139,23 @@ def run_engine(dim: int, n: int, steps: int, settle: int, seed: int) -> dict:
             "dt_over_dt_crit": sim.dt_over_dt_crit, "peak_memory_mb": _peak_mb()}
 
 
-def run_brute(n: int, steps: int, seed: int) -> dict:
-    """Brute force against the cell list from the lattice (``steps`` steps each)."""
-    out = {}
+def run_brute(n: int, steps: int, settle: int, seed: int) -> dict:
+    """The engine with the brute-force search against the cell list: each settles
+    ``settle`` steps from the lattice, then ``steps`` are timed, and the list rebuilds are
+    forced every 10 steps in both (so the searches, not the rarity of rebuilds, are compared)."""
+    out, positions = {}, {}
     for method in ("brute", "cell"):
         sim = build(3, n, seed, neighbor_method=method)
+        sim.step(settle)
+        sim.rebuild_every = 10
         start = time.perf_counter()
         sim.step(steps)
         out[method] = n * steps / (time.perf_counter() - start)
-    return {"n": n, "steps": steps, "atom_steps_per_s_brute": out["brute"],
-            "atom_steps_per_s_cell": out["cell"], "cell_over_brute": out["cell"] / out["brute"]}
+        positions[method] = sim.x.copy()
+    same = bool(np.array_equal(positions["brute"], positions["cell"]))
+    return {"n": n, "steps": steps, "settle": settle, "rebuild_every": 10,
+            "atom_steps_per_s_brute": out["brute"], "atom_steps_per_s_cell": out["cell"],
+            "cell_over_brute": out["cell"] / out["brute"], "same_trajectory": same}
 
 
 def scaling(dim: int, settle: int, steps: int, seed: int, figure: Path) -> list[dict]:
@@ -190,7 +200,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--brute-n", type=int, default=1000)
     parser.add_argument("--brute-steps", type=int, default=200)
     parser.add_argument("--scaling", type=Path, default=None)
-    parser.add_argument("--scaling-settle", type=int, default=2000)
+    parser.add_argument("--scaling-settle", type=int, default=4000)
     parser.add_argument("--scaling-steps", type=int, default=200)
     parser.add_argument("--format", choices=("json", "text"), default="json")
     parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
@@ -227,7 +237,7 @@ def main(argv: list[str] | None = None) -> int:
         out["lammps"] = lammps
         out["speed_ratio"] = out["atom_steps_per_s"] / lammps["atom_steps_per_s"]
     if args.brute_n:
-        out["brute_force"] = run_brute(args.brute_n, args.brute_steps, args.seed)
+        out["brute_force"] = run_brute(args.brute_n, args.brute_steps, args.settle, args.seed)
     if args.scaling is not None:
         out["scaling"] = scaling(args.dim, args.scaling_settle, args.scaling_steps, args.seed,
                                  args.scaling)
