@@ -17,7 +17,7 @@ is by default a sphere confined to the plane, m = (4/3)πa³ρ and I = (2/5)ma²
 density ρ [kg/m²], m = πa²ρ and I = ma²/2 (LAMMPS ``set density/disc``).
 
 >>> p = particles([[0.0, 0.0, 1e-3]], 1e-3, density=2500.0)
->>> round(p.mass[0] * 1e6, 6), round(p.inertia[0] / (p.mass[0] * 1e-6), 6)
+>>> round(float(p.mass[0]) * 1e6, 6), round(float(p.inertia[0] / (p.mass[0] * 1e-6)), 6)
 (10.471976, 0.4)
 """
 
