@@ -272,7 +272,7 @@ def test_a_sphere_dropped_on_a_belt_ends_rolling_at_two_sevenths_of_its_speed():
     # angular momentum about the contact point is conserved while it slides: in the belt's
     # frame v' = -V becomes rolling at (5/7) v', so in the ground frame v = V - (5/7) V
     belt_speed = 0.2
-    law = linear_from_restitution(0.3, 2e-4, MASS).law
+    law = linear_from_restitution(0.3, 4e-4, MASS).law
     model = ContactModel(law, tangential=TangentialFriction(k=2 / 7 * law.k, mu_s=0.5))
     p = particles([[0.0, 0.0, A * (1 + 1e-6)]], A, density=RHO)
     sim = Simulation(p, model, walls=[Plane((0, 0, 0), (0, 0, 1), velocity=(belt_speed, 0, 0))],

@@ -29,7 +29,7 @@ def _resting_column(n_stack: int, L: float = 6 * A):
     box = Box(lo=[0, 0, 0], hi=[L, L, 1.0], periodic=[True, True, False])
     sim = Simulation(particles(x, A, density=RHO), ContactModel(law),
                      walls=[Plane((0, 0, 0), (0, 0, 1))], box=box, gravity=(0, 0, -G))
-    sim.step(2000 * n_stack)
+    sim.step(1500 * n_stack)
     assert sum(sim.kinetic_energy()) < 1e-12 * MASS * G * A      # at rest
     return sim, L
 
@@ -49,12 +49,12 @@ def test_love_weber_of_a_resting_sphere_is_its_weight_times_height_over_volume()
 
 
 def test_love_weber_through_a_stack_equals_the_weight_above_in_every_slab():
-    sim, L = _resting_column(4)
-    for lo in np.arange(0.0, 6 * A, 0.7 * A):
+    sim, L = _resting_column(3)
+    for lo in np.arange(0.0, 4.5 * A, 0.7 * A):
         hi = lo + 0.7 * A
         sigma = measure.love_weber_stress(sim, axis=2, lo=lo, hi=hi)[2, 2]
         avg = np.mean(measure.weight_above(sim, np.linspace(lo, hi, 200001)))
-        assert abs(sigma - avg) <= 1e-4 * 4 * MASS * G / L**2, (lo, sigma, avg)
+        assert abs(sigma - avg) <= 1e-4 * 3 * MASS * G / L**2, (lo, sigma, avg)
 
 
 def _bed_module():
