@@ -152,6 +152,7 @@ class NormalLaw(Protocol):
     """
 
     has_history: bool
+    stiffness_varies: bool          # the slope dF/dδ depends on the overlap (Hertz)
     kc: float
 
     def force(self, delta, delta_dot, *, R_star, m_star, history) -> NormalForce: ...
@@ -220,6 +221,7 @@ class LinearNormal:
     clip: str = "none"
 
     has_history = False
+    stiffness_varies = False
     kc = 0.0
 
     def __post_init__(self):
@@ -312,6 +314,7 @@ class HertzNormal:
     clip: str = "none"
 
     has_history = False
+    stiffness_varies = True            # dF/dδ = 2E* sqrt(R* δ)
     kc = 0.0
 
     def __post_init__(self):
@@ -410,6 +413,7 @@ class LudingNormal:
     gamma: float = 0.0
 
     has_history = True
+    stiffness_varies = False
 
     def __post_init__(self):
         k1 = _positive("k1", self.k1)

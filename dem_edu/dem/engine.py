@@ -386,7 +386,8 @@ class Simulation:
             raise UnstableTimeStepError("dt/dt_crit", self.limit.dt_over_dt_crit, 1.0,
                                         self.limit.dt_critical, self.method)
         self._rep = (rep_pairs, rep_walls)
-        self._varies = any(_hertz_like(m) or getattr(m.tangential, "stiffness_varies", False)
+        self._varies = any(getattr(m.normal, "stiffness_varies", False)
+                           or getattr(m.tangential, "stiffness_varies", False)
                            for m in [pair_model, *wall_rep_models])
 
         # state: X = (x; phi), V = (v; omega), column-major (2N, 3)
@@ -555,14 +556,14 @@ class Simulation:
             raise UnstableTimeStepError("dt/dt_crit", lim.dt_over_dt_crit, 1.0, lim.dt_critical,
                                         self.method)
 
-    def _separations(self, x_cols, s) -> np.ndarray:
+    def _separations(self, x, s) -> np.ndarray:
         """x_i - x_j (K, 3) column-major of the listed pairs, minimum image on periodic axes
         (the list's own image shifts, found at the rebuild)."""
         d = np.empty((s.i.size, 3), order="F")
         for c in range(3):
             col = d[:, c]
-            _take(x_cols[c], s.i, out=col)
-            col -= _take(x_cols[c], s.j)
+            _take(x[:, c], s.i, out=col)
+            col -= _take(x[:, c], s.j)
         for k, rows, shift in s.shifts:
             d[rows, k] += shift
         return d
@@ -580,15 +581,13 @@ class Simulation:
                     f"the run diverged at step {self.steps + 1} (t = {t:.6g} s): a pair that was "
                     f"interacting moved beyond the skin ({self.skin:.3g} m) in one step; reduce "
                     "dt", self.steps + 1, None) from None
-        x_cols = [np.ascontiguousarray(x[:, c]) for c in range(3)]
-        v_cols = [np.ascontiguousarray(V[:n, c]) for c in range(3)]
-        w_cols = [np.ascontiguousarray(V[n:, c]) for c in range(3)]
+        v, w = V[:n], V[n:]             # column-major: each column contiguous
         on = []        # (particles, force on them, torque on them) of every contact kind
         worst = 0.0
 
         s = self._pairs
         if s.i.size:
-            d = self._separations(x_cols, s)
+            d = self._separations(x, s)
             r2 = d[:, 0] * d[:, 0]
             r2 += d[:, 1] * d[:, 1]
             r2 += d[:, 2] * d[:, 2]
@@ -599,9 +598,9 @@ class Simulation:
             i, j = _take(s.i, rows), _take(s.j, rows)
             model, state = s.select(rows)
             branch = _take_rows(d, rows)
-            kin = kinematics(branch, _gather(v_cols, i), _gather(w_cols, i),
-                             _take(self.radius, i), None, None, _gather(v_cols, j),
-                             _gather(w_cols, j), _take(self.radius, j), None,
+            kin = kinematics(branch, _take_rows(v, i), _take_rows(w, i),
+                             _take(self.radius, i), None, None, _take_rows(v, j),
+                             _take_rows(w, j), _take(self.radius, j), None,
                              R_star=_take(s.R_star, rows), m_star=_take(s.m_star, rows))
             out = model.forces(kin, state, self._dt_spring)
             s.commit(rows, out.state, out.active)
@@ -622,15 +621,15 @@ class Simulation:
             rows = np.zeros(0, dtype=np.int64)
             if ws.i.size:
                 cand = ws.i
-                c = wall.contacts(_gather(x_cols, cand), _take(self.radius, cand), ws.reach)
+                c = wall.contacts(_take_rows(x, cand), _take(self.radius, cand), ws.reach)
                 rows = c.index                    # rows of the candidate list
             if not rows.size:
                 ws.commit(rows, None, np.zeros(0, dtype=bool))
             else:
                 idx = _take(cand, rows)
                 model, state = ws.select(rows)
-                kin = wall_kinematics(_gather(x_cols, idx), _gather(v_cols, idx),
-                                      _gather(w_cols, idx), _take(self.radius, idx),
+                kin = wall_kinematics(_take_rows(x, idx), _take_rows(v, idx),
+                                      _take_rows(w, idx), _take(self.radius, idx),
                                       _take(self.mass, idx), c.point, c.n, c.v_wall)
                 out = model.forces(kin, state, self._dt_spring)
                 ws.commit(rows, out.state, out.active)
@@ -850,22 +849,3 @@ class Simulation:
                 "contacts_per_atom": 2.0 * self.n_touching / self.n,
                 "wall_contacts": self.n_wall_touching,
                 "wall_force": self.wall_force.tolist()}
-
-
-def _gather(cols, idx) -> np.ndarray:
-    """(M, 3) column-major rows ``idx`` of the three contiguous component arrays ``cols``."""
-    out = np.empty((idx.size, 3), order="F")
-    for c in range(3):
-        _take(cols[c], idx, out=out[:, c])
-    return out
-
-
-def _hertz_like(model: ContactModel) -> bool:
-    """True when the normal slope depends on the overlap (the law's stiffness takes delta)."""
-    law = model.normal
-    try:
-        k1 = law.stiffness(R_star=1e-3, m_star=1e-6, speed=1.0, delta=1e-6)
-        k2 = law.stiffness(R_star=1e-3, m_star=1e-6, speed=1.0, delta=4e-6)
-    except TypeError:
-        return False
-    return bool(np.any(np.asarray(k1) != np.asarray(k2)))
