@@ -44,7 +44,7 @@ def test_love_weber_of_a_resting_sphere_is_its_weight_times_height_over_volume()
     assert np.max(np.abs(sigma - np.diag(np.diag(sigma)))) <= 1e-9 * want
     # the slab average of the weight above, from positions and masses alone
     z = np.linspace(0.0, h, 300001)
-    avg = np.mean(measure.weight_above(sim, z))
+    avg = np.mean(measure.weight_above(sim, z, by="centre"))
     assert abs(sigma[2, 2] / avg - 1.0) <= 1e-4
 
 
@@ -53,7 +53,7 @@ def test_love_weber_through_a_stack_equals_the_weight_above_in_every_slab():
     for lo in np.arange(0.0, 4.5 * A, 0.7 * A):
         hi = lo + 0.7 * A
         sigma = measure.love_weber_stress(sim, axis=2, lo=lo, hi=hi)[2, 2]
-        avg = np.mean(measure.weight_above(sim, np.linspace(lo, hi, 200001)))
+        avg = np.mean(measure.weight_above(sim, np.linspace(lo, hi, 200001), by="centre"))
         assert abs(sigma - avg) <= 1e-4 * 3 * MASS * G / L**2, (lo, sigma, avg)
 
 
@@ -81,7 +81,7 @@ def test_a_settled_bed_carries_the_weight_above_each_slab():
     sim = scene()                                        # then undamped: no external forces
     sim.restore(quiet.checkpoint())
     sim.step(2000)
-    d = 2 * A
+    d = 2 * float(np.mean(bed["radius"]))              # one (mean) diameter
     top = float(np.max(sim.x[:, 2]))
     edges = np.arange(0.0, top - 2 * d - d, d)           # floor to two diameters below the top
     assert edges.size >= 5
@@ -92,19 +92,44 @@ def test_a_settled_bed_carries_the_weight_above_each_slab():
         sigma.append([measure.love_weber_stress(sim, axis=2, lo=lo, hi=hi)[2, 2]
                       for lo, hi in zip(edges[:-1], edges[1:], strict=True)])
         weight.append(measure.weight_above(sim, mids))
-        slab.append([np.mean(measure.weight_above(sim, np.linspace(lo, hi, 2001)))
+        slab.append([np.mean(measure.weight_above(sim, np.linspace(lo, hi, 2001), by="centre"))
                      for lo, hi in zip(edges[:-1], edges[1:], strict=True)])
         floor.append(-sim.wall_force[0, 2] / (np.sum(sim.mass) * G))
     sigma = np.mean(sigma, axis=0)
     assert abs(np.mean(floor) - 1.0) <= 1e-3            # the floor carries the whole weight
-    # the exact statement: a slab's sigma_zz is the slab average of the weight above
+    # the exact statement: a slab's sigma_zz is the slab average of the weight of the point
+    # masses above
     assert np.all(np.abs(sigma / np.mean(slab, axis=0) - 1.0) <= 2e-3)
-    # and, where the packing is disordered, the weight above the slab's mid-plane; the flat
-    # floor layers the bed: the bottom spheres' centres sit at z = a < d/2, below the first
-    # slab's mid-plane, so there the slab average exceeds the mid-plane value
+    # the issue's statement: the weight of the material above each slab's mid-plane, the floor
+    # slab included (by centres, the floor layer's centres at z = a, a scatter of heights about
+    # the mid-plane d/2, would count or miss a whole layer)
     ratio = sigma / np.mean(weight, axis=0)
-    assert np.all(np.abs(ratio[1:] - 1.0) <= 0.02), ratio
-    assert ratio[0] > 1.0, ratio
+    assert np.all(np.abs(ratio - 1.0) <= 0.02), ratio
+
+
+def test_weight_above_spreads_each_mass_over_its_body():
+    """A sphere's mass above a plane at height u from its centre: m (2 - 3s + s^3)/4, s = u/a
+    (the cap volume pi a^3 (2 - 3s + s^3)/3); a disk's: m (acos s - s sqrt(1 - s^2))/pi."""
+    L = 10 * A
+    box = Box(lo=[0, 0, 0], hi=[L, L, 1.0], periodic=[True, True, False])
+    law = ContactModel(linear_from_restitution(0.5, 1e-4, MASS).law)
+    sim = Simulation(particles([[L / 2, L / 2, 3 * A]], A, density=RHO), law, box=box,
+                     gravity=(0, 0, -G), dt=1e-6)
+    s = np.array([-1.5, -1.0, -0.5, 0.0, 0.3, 1.0, 2.0])
+    cap = (2 - 3 * np.clip(s, -1, 1) + np.clip(s, -1, 1) ** 3) / 4
+    got = measure.weight_above(sim, 3 * A + s * A)
+    assert np.max(np.abs(got / (MASS * G / L**2) - cap)) <= 1e-12
+    by_centre = measure.weight_above(sim, 3 * A + s * A, by="centre") / (MASS * G / L**2)
+    assert list(by_centre) == [1, 1, 1, 0, 0, 0, 0]       # z < centre only
+    box2 = Box(lo=[0, 0], hi=[L, 1.0], periodic=[True, False])
+    disk = particles([[L / 2, 3 * A]], A, density=RHO, disc=True)
+    sim2 = Simulation(disk, law, box=box2, gravity=(0, -G), dt=1e-6)
+    t = np.clip(s, -1, 1)
+    area = (np.arccos(t) - t * np.sqrt(1 - t**2)) / np.pi
+    got2 = measure.weight_above(sim2, 3 * A + s * A) / (float(disk.mass[0]) * G / L)
+    assert np.max(np.abs(got2 - area)) <= 1e-12
+    with pytest.raises(ValueError, match="by = 'mass'"):
+        measure.weight_above(sim, [0.0], by="mass")
 
 
 def test_solid_fraction_and_velocity_profiles_from_geometry():

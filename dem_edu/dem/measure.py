@@ -17,7 +17,10 @@ its branch segment that lies in the slab (the segment from x_j to x_i, or from q
 horizontal plane this makes :math:`\sum_c w_c f_{c,z} l_{c,z}` the integral over the slab of
 the force carried across each plane, so in static equilibrium σ_zz averaged over a slab is the
 slab average of the weight (of the particles whose centres are above) per unit area,
-:func:`weight_above`, an independent quantity computed from positions and masses alone.
+:func:`weight_above` with ``by="centre"``, an independent quantity computed from positions and
+masses alone; where the bed is not layered across the slab, that is also the weight of the
+material above the slab's mid-plane (:func:`weight_above`'s default, each mass spread over its
+particle's volume).
 
 Shapes and units: N particles, (N, 3) arrays, SI units; 2-D runs are the plane z = 0, where a
 "volume" is an area [m²] (a slab is lo <= y < hi times the box's width).
@@ -135,22 +138,43 @@ def kinetic_stress(sim: Simulation, *, axis: int, lo: float, hi: float,
     return np.einsum("m,ma,mb->ab", m[inside], dv, dv) / volume
 
 
-def weight_above(sim: Simulation, z, *, axis: int | None = None) -> np.ndarray:
-    """The weight per unit area [Pa] (2-D: per unit length) of the particles whose centres lie
-    above each height ``z`` (M,) [m], along ``axis`` (default: against gravity), from positions
-    and masses only: Σ_{x_k > z} m_k |g| / A with A the box's lateral area."""
+def weight_above(sim: Simulation, z, *, axis: int | None = None,
+                 by: str = "volume") -> np.ndarray:
+    """The weight per unit area [Pa] (2-D: per unit length) above each height ``z`` (M,) [m]
+    along ``axis`` (default: against gravity), from positions and masses alone:
+    Σ_k m_k f_k(z) |g| / A, with A the box's lateral area and f_k the fraction of particle k's
+    mass above z.
+
+    ``by="volume"`` (default): the weight of the material above the plane, each particle's mass
+    spread over its body (f_k its volume fraction above z; a 2-D disk's area fraction), which is
+    what a continuum calls the weight above a plane. ``by="centre"``: each mass at its centre
+    (f_k = 1 if x_k > z, else 0), the point masses the Love-Weber stress of a bed at rest
+    balances exactly: its slab average equals the slab average of this weight (module docstring).
+    The two agree on average over a slab; in a layered bed (next to a flat floor) they differ
+    at a plane, because the centres of a layer all sit at one height."""
     g = float(np.linalg.norm(sim.gravity))
     if axis is None:
         if g == 0.0:
             raise ValueError("no gravity: give the axis")
         axis = int(np.argmax(np.abs(sim.gravity)))
+    if by not in ("volume", "centre"):
+        raise ValueError(f"by = {by!r} is not allowed: use 'volume' or 'centre'")
     up = -np.sign(sim.gravity[axis]) if g else 1.0
     h = up * sim.x[:, axis]
     z = up * np.atleast_1d(np.asarray(z, dtype=float))
+    area = _region_volume(sim, axis, 0.0, 1.0)
+    if by == "volume":
+        a = sim.radius
+        dim = 2 if sim.particles.disc else 3
+        whole = _slice_volume(np.zeros(1), a, -np.inf, np.inf, dim)
+        share = sim.mass / whole                           # mass per unit volume (area)
+        # a loop over the M heights only (N-vectors per height)
+        above = np.array([float(np.sum(share * _slice_volume(h, a, zz, np.inf, dim)))
+                          for zz in z])
+        return above * g / area
     order = np.argsort(h)
     cum = np.concatenate([[0.0], np.cumsum(sim.mass[order][::-1])])   # mass above, from top
     above = cum[h.size - np.searchsorted(h[order], z, side="right")]
-    area = _region_volume(sim, axis, 0.0, 1.0)
     return above * g / area
 
 

@@ -34,7 +34,8 @@ __all__ = ["Particles", "particles"]
 @dataclass(frozen=True, eq=False)
 class Particles:
     """N particles: initial ``x``, ``v``, ``omega`` (N, 3); ``radius``, ``mass``, ``inertia``
-    (N,); ``species`` (N,) int64; ``dim`` 2 or 3 (module docstring). Read-only arrays."""
+    (N,); ``species`` (N,) int64; ``dim`` 2 or 3; ``disc`` 2-D disks, not spheres (module
+    docstring). Read-only arrays."""
 
     x: np.ndarray
     v: np.ndarray
@@ -44,6 +45,7 @@ class Particles:
     inertia: np.ndarray
     species: np.ndarray
     dim: int
+    disc: bool = False
 
     @property
     def n(self) -> int:
@@ -158,4 +160,4 @@ def particles(x, radius, *, density=None, mass=None, v=None, omega=None, species
     arrays = [pos, vel, w, a, m, c * m * a**2, s.astype(np.int64)]
     for arr in arrays:
         arr.setflags(write=False)
-    return Particles(*arrays, dim=dim)
+    return Particles(*arrays, dim=dim, disc=bool(disc))
