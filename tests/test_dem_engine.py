@@ -322,6 +322,22 @@ def test_two_dimensional_runs_stay_in_the_plane_and_match_the_3d_collision():
     assert abs(flat.omega[0, 2]) > 0.0                   # friction spun them
 
 
+def test_a_two_dimensional_collision_through_a_periodic_boundary_is_the_open_one():
+    model = _frictional(e=0.6)
+    v = [[0.05, -0.3], [0.0, 0.3]]
+    open_plane = Simulation(particles([[0.3 * A, 2 * A + 1e-9], [0.0, 0.0]], A, density=RHO,
+                                      v=v), model)
+    H = 12 * A                                           # sphere 1 sits below sphere 0's image
+    box = Box(lo=[0, 0], hi=[H, H], periodic=[True, True])
+    x = [[0.3 * A + 5 * A, 0.5 * A], [5 * A, 0.5 * A - 2 * A - 1e-9 + H]]
+    wrapped = Simulation(particles(x, A, density=RHO, v=v), model, box=box)
+    for sim in (open_plane, wrapped):
+        sim.step(400)
+    assert abs(open_plane.v[0, 1] + 0.3) > 0.1            # they did collide
+    assert np.allclose(wrapped.v, open_plane.v, rtol=0, atol=1e-9)
+    assert np.allclose(wrapped.omega, open_plane.omega, rtol=0, atol=1e-6)
+
+
 def test_a_box_smaller_than_two_cutoffs_is_refused():
     box = Box(lo=[0, 0, 0], hi=[3 * A, 3 * A, 3 * A], periodic=[True, True, True])
     with pytest.raises(ValueError, match="box length"):

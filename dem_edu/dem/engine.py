@@ -146,7 +146,10 @@ def _put_rows(arr: np.ndarray, rows: np.ndarray, values) -> None:
 
 class _ContactSet:
     """The listed contacts of one kind (particle pairs, or one wall's candidates): keys,
-    per-row model and constants, and the per-row history (K rows)."""
+    per-row model and constants (K listed rows), and the history of the rows that interacted at
+    the last step only (``rows``, M of them, ``live``: every other listed row has the model's
+    initial history). Keeping the history compressed makes a step's bookkeeping gathers only:
+    a scatter costs here about four times a gather of the same rows."""
 
     def __init__(self, spec, initial: ContactModel):
         self.spec = spec
@@ -154,56 +157,77 @@ class _ContactSet:
         self.i = self.j = np.zeros(0, dtype=np.int64)
         self.model = initial
         self.per_contact = False
-        self.state = initial.initial_state(0)
         self.rows = np.zeros(0, dtype=np.int64)          # rows interacting at the last step
         self.active = np.zeros(0, dtype=bool)            # which of those are still active
+        self.live = initial.initial_state(0)             # their history (M rows)
+        self.mask = np.zeros(0, dtype=bool)              # (K,) True at ``rows``
         self._init_rows = tuple(None if e is None else e[0]
                                 for e in _entries(initial.initial_state(1)))
+
+    def _set_rows(self, rows: np.ndarray, live: ContactState, active: np.ndarray) -> None:
+        self.rows, self.live, self.active = rows, live, active
+        self.mask = np.zeros(self.keys.size, dtype=bool)
+        self.mask[rows] = True
 
     def rebuild(self, keys, i, j, info: PairInfo) -> np.ndarray:
         """New list rows: carry the history by key, gather the model's parameters."""
         model = _model_for(self.spec, info) if keys.size else self.model
-        active = np.zeros(self.keys.size, dtype=bool)
-        active[self.rows[self.active]] = True
         try:
-            remap = carry_history(self.keys, self.state, keys, model.initial_state,
-                                  active=active)
+            remap = carry_history(_take(self.keys, self.rows), self.live, keys,
+                                  model.initial_state, active=self.active)
         except ValueError as err:       # an interacting pair left the skin within one step
             raise _Jumped(str(err)) from None
         self.keys, self.i, self.j, self.model = keys, i, j, model
         self.per_contact = model.n_contacts is not None
-        self.state = remap.state
         # the rows interacting before the rebuild, renumbered (their history is carried)
-        old_to_new = np.full(active.size, -1, dtype=np.int64)
-        old_to_new[remap.source[remap.carried]] = np.flatnonzero(remap.carried)
-        kept = old_to_new[self.rows] if self.rows.size else self.rows
-        self.rows = np.sort(kept[kept >= 0])
-        self.active = np.zeros(self.rows.size, dtype=bool)
+        rows = np.flatnonzero(remap.carried)
+        live = [None if e is None else _take_rows(e, rows) for e in _entries(remap.state)]
+        self._set_rows(rows, ContactState(normal=live[0], parts=tuple(live[1:])),
+                       np.zeros(rows.size, dtype=bool))
         return remap.carried
 
-    def restore(self, keys, i, j, info: PairInfo, state: ContactState, rows, active) -> None:
-        """The list of a checkpoint: its rows, history and last interacting rows as saved."""
+    def restore(self, keys, i, j, info: PairInfo, live: ContactState, rows, active) -> None:
+        """The list of a checkpoint: its rows, their history and activity as saved."""
         self.model = _model_for(self.spec, info) if keys.size else self.model
         self.keys, self.i, self.j = keys, i, j
         self.per_contact = self.model.n_contacts is not None
-        self.state, self.rows, self.active = state, rows, active
+        self._set_rows(rows, live, active)
 
-    def select(self, rows: np.ndarray):
-        """The model and the history of the listed rows ``rows``."""
+    def select(self, rows: np.ndarray, mask: np.ndarray | None = None):
+        """The model and the history of the listed rows ``rows`` (sorted; ``mask`` (K,) bool
+        True at them, optional): the last step's history where a row interacted then, the
+        initial history elsewhere. Gathers only: a row's place among the last step's rows is
+        the running count of the last step's mask."""
         model = self.model.rows(rows) if self.per_contact else self.model
-        entries = [None if e is None else _take_rows(e, rows) for e in _entries(self.state)]
+        if rows is self.rows:
+            return model, self.live
+        was = _take(self.mask, rows)
+        place = np.cumsum(self.mask, dtype=np.int64)
+        place -= 1
+        src = _take(place, rows)
+        fresh = np.flatnonzero(~was)
+        entries = []
+        for e, init in zip(_entries(self.live), self._init_rows, strict=True):
+            if e is None:
+                entries.append(None)
+                continue
+            out = _take_rows(e, src) if e.shape[0] else np.empty(
+                (rows.size, *e.shape[1:]), dtype=e.dtype, order="F")
+            if fresh.size:
+                _put_rows(out, fresh, init)
+            entries.append(out)
         return model, ContactState(normal=entries[0], parts=tuple(entries[1:]))
 
-    def commit(self, rows: np.ndarray, trial: ContactState, active: np.ndarray) -> None:
-        """Rows that stopped interacting return to the initial history; ``rows`` get ``trial``."""
-        news = _entries(trial) if trial is not None else (None,) * len(self._init_rows)
-        for entry, init, new in zip(_entries(self.state), self._init_rows, news, strict=True):
-            if entry is None:
-                continue
-            _put_rows(entry, self.rows, init)
-            if new is not None:
-                _put_rows(entry, rows, new)
-        self.rows, self.active = rows, active
+    def commit(self, rows: np.ndarray, trial: ContactState | None, active: np.ndarray,
+               mask: np.ndarray | None = None) -> None:
+        """``rows`` interacted at this step with history ``trial`` (every other row returns to
+        the initial history); ``mask`` (K,) True at ``rows`` if the caller has it."""
+        if trial is None:
+            trial = self.model.initial_state(0)
+        if mask is None:
+            mask = np.zeros(self.keys.size, dtype=bool)
+            mask[rows] = True
+        self.rows, self.live, self.active, self.mask = rows, trial, active, mask
 
 
 class _Jumped(Exception):
@@ -349,6 +373,7 @@ class Simulation:
             "rebuild_every", rebuild_every, minimum=1)
         self.n_ids = n + n_walls
         self.radius = np.ascontiguousarray(p.radius)
+        self._a_min = float(np.min(self.radius))
         self.mass = np.ascontiguousarray(p.mass)
         self.inv_mass = 1.0 / self.mass
         self.inv_inertia = 1.0 / p.inertia
@@ -402,7 +427,7 @@ class Simulation:
         self._list = None
         self._wall_candidates = [np.zeros(0, dtype=np.int64)] * n_walls
         self.wall_force = np.zeros((n_walls, 3))
-        self.max_overlap_ratio = 0.0
+        self.max_overlap = 0.0
         self.n_touching = 0
         self.n_wall_touching = 0
         self._initial_overlap_check(allow_overlap)
@@ -480,7 +505,8 @@ class Simulation:
                          method=self.method)
 
     def _initial_overlap_check(self, allow: bool) -> None:
-        vl = verlet_list(self.X[:self.n], self.radius, 0.0, self.box, self.neighbor_method)
+        vl = verlet_list(self.X[:self.n, :self.particles.dim], self.radius, 0.0, self.box,
+                         self.neighbor_method)
         pairs = vl.pairs
         if len(pairs) and not allow:
             i, j = int(pairs.i[0]), int(pairs.j[0])
@@ -497,7 +523,9 @@ class Simulation:
 
     def _rebuild(self, x: np.ndarray) -> None:
         """A new Verlet list at ``x``, the walls' candidates, the history carried by key."""
-        self._list = verlet_list(x, self.radius, self.skin, self.box, self.neighbor_method)
+        # the search works in the particles' dimension (2-D: the plane's two columns)
+        self._list = verlet_list(x[:, :self.particles.dim], self.radius, self.skin, self.box,
+                                 self.neighbor_method)
         walls = [wall.contacts(x, self.radius, self.skin).index for wall in self.walls]
         self._install(self._list.x_ref, self._list.pairs.i, self._list.pairs.j, walls)
         self.rebuilds += 1
@@ -546,7 +574,7 @@ class Simulation:
     def _recheck(self) -> None:
         """Δt against the largest current overlap (overlap-dependent slopes)."""
         rep_pairs, rep_walls = self._rep
-        delta = max(self.max_overlap_ratio * float(np.min(self.radius)), 0.0)
+        delta = max(self.max_overlap, 0.0)
         if delta <= 0.0:
             return
         models = [_model_for(self._pair_spec, rep_pairs)] + [
@@ -573,7 +601,8 @@ class Simulation:
         x = X[:n]
         forced = self.rebuild_every is not None and self._dt_spring and (
             self.steps % self.rebuild_every == 0)
-        if self._list is None or forced or self._list.needs_rebuild(x, unwrapped=True):
+        if self._list is None or forced or self._list.needs_rebuild(
+                x[:, :self.particles.dim], unwrapped=True):
             try:
                 self._rebuild(x)
             except _Jumped:
@@ -582,8 +611,8 @@ class Simulation:
                     f"interacting moved beyond the skin ({self.skin:.3g} m) in one step; reduce "
                     "dt", self.steps + 1, None) from None
         v, w = V[:n], V[n:]             # column-major: each column contiguous
-        on = []        # (particles, force on them, torque on them) of every contact kind
-        worst = 0.0
+        on = []        # (particles, force on them (times sign), torque on them, sign)
+        worst = -math.inf
 
         s = self._pairs
         if s.i.size:
@@ -591,26 +620,27 @@ class Simulation:
             r2 = d[:, 0] * d[:, 0]
             r2 += d[:, 1] * d[:, 1]
             r2 += d[:, 2] * d[:, 2]
-            rows = np.flatnonzero(r2 < s.cut2)
+            near = r2 < s.cut2
+            rows = np.flatnonzero(near)
         else:
-            rows = np.zeros(0, dtype=np.int64)
+            near, rows = None, np.zeros(0, dtype=np.int64)
         if rows.size:
             i, j = _take(s.i, rows), _take(s.j, rows)
-            model, state = s.select(rows)
+            model, state = s.select(rows, near)
             branch = _take_rows(d, rows)
             kin = kinematics(branch, _take_rows(v, i), _take_rows(w, i),
                              _take(self.radius, i), None, None, _take_rows(v, j),
                              _take_rows(w, j), _take(self.radius, j), None,
                              R_star=_take(s.R_star, rows), m_star=_take(s.m_star, rows))
             out = model.forces(kin, state, self._dt_spring)
-            s.commit(rows, out.state, out.active)
+            s.commit(rows, out.state, out.active, near)
             pair_contacts = (i, j, out.force_i, branch, kin.delta)
             self.n_touching = int(np.count_nonzero(kin.delta > 0.0))
-            worst = float(np.max(kin.delta / np.minimum(kin.a_i, kin.a_j)))
-            on.append((i, out.force_i, out.torque_i))
-            on.append((j, -out.force_i, out.torque_j))
+            worst = float(np.max(kin.delta))
+            on.append((i, out.force_i, out.torque_i, 1.0))
+            on.append((j, out.force_i, out.torque_j, -1.0))
         else:
-            s.commit(rows, None, np.zeros(0, dtype=bool))
+            s.commit(rows, None, np.zeros(0, dtype=bool), near)
             self.n_touching = 0
             pair_contacts = None
         wall_contacts = []
@@ -636,24 +666,26 @@ class Simulation:
                 wall_contacts.append((k, idx, out.force_i, c.point, kin.delta))
                 n_wall += int(np.count_nonzero(kin.delta > 0.0))
                 if rows.size:
-                    worst = max(worst, float(np.max(kin.delta / kin.a_i)))
-                on.append((idx, out.force_i, out.torque_i))
+                    worst = max(worst, float(np.max(kin.delta)))
+                on.append((idx, out.force_i, out.torque_i, 1.0))
                 force = -out.force_i.sum(axis=0)
             self.wall_force[k] = force
         self.n_wall_touching = n_wall
-        self.max_overlap_ratio = worst
+        self.max_overlap = max(worst, 0.0)
         self._contacts = (pair_contacts, wall_contacts)
 
-        # one bincount per component over every contact (engine_speed.md item 1)
+        # per component, one bincount per contact kind (engine_speed.md item 1); summing the
+        # kinds' bincounts measured about four times faster than one bincount over their
+        # concatenation (the copies cost more than the extra (N,) additions)
         A = np.empty((2 * n, 3), order="F")
-        if on:
-            idx = np.concatenate([o[0] for o in on])
         for c in range(3):
-            if on:
-                F = np.bincount(idx, np.concatenate([o[1][:, c] for o in on]), minlength=n)
-                T = np.bincount(idx, np.concatenate([o[2][:, c] for o in on]), minlength=n)
-            else:
-                F = T = np.zeros(n)
+            F, T = np.zeros(n), np.zeros(n)
+            for idx, force, torque, sign in on:
+                if sign > 0.0:
+                    F += np.bincount(idx, force[:, c], minlength=n)
+                else:
+                    F -= np.bincount(idx, force[:, c], minlength=n)
+                T += np.bincount(idx, torque[:, c], minlength=n)
             if self.local_damping:                     # Cundall: F - alpha |F| sign(v)
                 F = F + self.mass * self.gravity[c]
                 F -= self.local_damping * np.abs(F) * np.sign(V[:n, c])
@@ -689,9 +721,10 @@ class Simulation:
             raise SimulationDiverged(f"the run diverged by step {self.steps} (t = {self.t:.6g} "
                                      f"s): particle {k} has a non-finite velocity or "
                                      "acceleration; reduce dt", self.steps, k)
-        if self.max_overlap_ratio >= 1.0:
+        ratio = self.max_overlap_ratio if self.max_overlap >= self._a_min else 0.0
+        if ratio >= 1.0:
             raise SimulationDiverged(f"the run diverged by step {self.steps} (t = {self.t:.6g} "
-                                     f"s): an overlap reached {self.max_overlap_ratio:.3g} of a "
+                                     f"s): an overlap reached {ratio:.3g} of a "
                                      "radius (a centre inside its partner); reduce dt or stiffen "
                                      "the contact", self.steps, None)
 
@@ -704,7 +737,7 @@ class Simulation:
         scene, :meth:`restore` continues bit for bit (:mod:`dem_edu.dem.output` writes them)."""
         out = {"X": self.X, "V": self.V, "A": self.A, "radius": self.radius, "mass": self.mass,
                "counters": np.array([self.steps, self.rebuilds], dtype=np.int64),
-               "reals": np.array([self.t, self._dt_spring, self.max_overlap_ratio, self.dt,
+               "reals": np.array([self.t, self._dt_spring, self.max_overlap, self.dt,
                                   self.skin])}
         if self._list is not None:
             out.update(list_x_ref=self._list.x_ref, list_i=self._list.pairs.i,
@@ -713,7 +746,7 @@ class Simulation:
             out[f"set{k}_i"] = cs.i
             out[f"set{k}_rows"] = cs.rows
             out[f"set{k}_active"] = cs.active
-            for e, entry in enumerate(_entries(cs.state)):
+            for e, entry in enumerate(_entries(cs.live)):
                 if entry is not None:
                     out[f"set{k}_state{e}"] = entry
         return out
@@ -740,7 +773,7 @@ class Simulation:
         self.V = np.asfortranarray(arrays["V"])
         self.A = np.asfortranarray(arrays["A"])
         self.steps, self.rebuilds = (int(v) for v in arrays["counters"])
-        self.t, self._dt_spring, self.max_overlap_ratio = (float(v) for v in reals[:3])
+        self.t, self._dt_spring, self.max_overlap = (float(v) for v in reals[:3])
         if "list_x_ref" not in arrays:
             self._list = None
             return
@@ -807,6 +840,19 @@ class Simulation:
             w_id, w_i, w_f, w_b, w_delta = zi, zi, z3, z3, np.zeros(0)
         return Contacts(i=i, j=j, force=f, branch=d, delta=delta, wall=w_id, wall_i=w_i,
                         wall_force=w_f, wall_branch=w_b, wall_delta=w_delta)
+
+    @property
+    def max_overlap_ratio(self) -> float:
+        """The largest δ/a of the last evaluation, a the smaller radius of the pair (1: a
+        centre inside its partner); the step keeps only the largest δ (``max_overlap`` [m])."""
+        pairs, walls = self._contacts
+        worst = 0.0
+        if pairs is not None and pairs[0].size:
+            i, j, _, _, delta = pairs
+            worst = float(np.max(delta / np.minimum(self.radius[i], self.radius[j])))
+        for _, idx, _, _, delta in walls:
+            worst = max(worst, float(np.max(delta / self.radius[idx])))
+        return worst
 
     @property
     def dt_over_dt_crit(self) -> float:
