@@ -18,7 +18,7 @@ from dem_edu.grading.notebook import read_notebook, replace_exercise_source, wri
 from dem_edu.grading.registry import register_lesson, unregister_lesson
 from dem_edu.grading.report import CSV_COLUMNS
 from dem_edu.grading.sandbox import OUTPUT_CAP, run_calls
-from dem_edu.grading.testing import run_wrong_answer, wrong_answers
+from dem_edu.grading.testing import cause_problems, run_wrong_answer, wrong_answers
 
 HERE = Path(__file__).resolve().parent / "grading_fixtures"
 NOTEBOOK = HERE / "lesson00.ipynb"
@@ -66,6 +66,8 @@ def test_fixture_wrong_answers_are_caught(wrong):
     assert outcome.cell_error is None and outcome.values
     failed = {c.id.split("/", 1)[1] for c in checks if not c.passed}
     assert failed and set(wrong.fails) <= failed
+    assert wrong.cause, f"{wrong.path.name}: the fixture answers all declare their CAUSE"
+    assert cause_problems(wrong, checks) == []
 
 
 def test_calling_a_hidden_function_scores_zero(tmp_path):
@@ -154,7 +156,7 @@ def test_a_hostile_class_is_contained_and_the_rest_graded(tmp_path):
     truncated.write_text(NOTEBOOK.read_text()[:500])
     everyone = [*paths, good, text, truncated]
 
-    code = cli.main(["grade", *map(str, everyone), "--report", str(report), "--timeout", "2",
+    code = cli.main(["grade", *map(str, everyone), "--report", str(report), "--timeout", "5",
                      "--format", "json", "--checks", str(CHECKS), "--jobs", "2"])
     assert code == 0
     with open(report, newline="") as fh:
@@ -172,7 +174,7 @@ def test_a_hostile_class_is_contained_and_the_rest_graded(tmp_path):
     assert score("renamed_student_42.ipynb") == MAX_SCORE
     # the infinite loop costs its exercise only
     assert score("loops.ipynb", FD) == 0 and score("loops.ipynb") == MAX_SCORE - 5
-    assert "did not return within 2 s" in by["loops.ipynb"][f"{FD}/first_order"][2]
+    assert "did not return within 5 s" in by["loops.ipynb"][f"{FD}/first_order"][2]
     assert score("exits.ipynb", EULER) == 0 and score("exits.ipynb") == MAX_SCORE - 3
     assert "sys.exit" in by["exits.ipynb"][f"{EULER}/first_order"][2]
     assert score("os_exit.ipynb", EULER) == 0 and score("os_exit.ipynb") == MAX_SCORE - 3
@@ -184,7 +186,7 @@ def test_a_hostile_class_is_contained_and_the_rest_graded(tmp_path):
     assert score("garbage.ipynb") == 0
     garbage = by["garbage.ipynb"]
     assert "function" in garbage[f"{FD}/exact_for_linear"][2]
-    assert "NaN" in garbage[f"{EULER}/euler_recursion"][2]
+    assert "index 0: got nan, expected 1.5" in garbage[f"{EULER}/euler_recursion"][2]
     assert "str" in garbage[f"{PLOT}/exact_line"][2]
     assert "NameError" in by["raises_in_cell.ipynb"][f"{PLOT}/labels"][2]
     assert score("raises_in_cell.ipynb") == MAX_SCORE - 3

@@ -7,7 +7,8 @@ For each ``lessons/NN_*.ipynb`` whose lesson has a check module ``dem_edu/gradin
    ``NotImplementedError`` (so the cells themselves run: no collection errors);
 3. every exercise cell has checks and every checked exercise has a cell;
 4. every wrong answer in ``tests/wrong_answers/NN/*.py`` runs, returns values and loses points
-   (and fails the checks its ``FAILS`` names); a lesson has at least five;
+   (and fails the checks its ``FAILS`` names, with a message matching its ``CAUSE`` when it
+   declares one); a lesson has at least five;
 5. every answer in ``tests/wrong_answers/NN/calls_package/*.py``, which only calls the package's
    own implementation, fails each call on the hidden function and scores zero.
 
@@ -25,6 +26,7 @@ import pytest
 from dem_edu.grading import grade_notebook, load_lesson, release
 from dem_edu.grading.notebook import NotebookError, read_notebook
 from dem_edu.grading.testing import (
+    cause_problems,
     has_checks,
     package_calling_answers,
     run_wrong_answer,
@@ -119,6 +121,8 @@ def test_wrong_answer_is_caught(path, lesson, wrong):
     for name in wrong.fails:
         assert name in names, f"{wrong.path.name}: FAILS names an unknown check {name!r}"
         assert not names[name].passed, f"{wrong.path.name}: check {name!r} should fail"
+    problems = cause_problems(wrong, checks)
+    assert not problems, f"{wrong.path.name}: the feedback does not name the cause: {problems}"
 
 
 @pytest.mark.parametrize(("lesson", "wrong"), CALLS_PACKAGE,

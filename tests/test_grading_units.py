@@ -86,10 +86,19 @@ def test_stub_keeps_the_indent_and_the_markers():
     source = ("def f(x):\n    if x:\n        ### BEGIN SOLUTION\n        return 1\n"
               "        ### END SOLUTION\n    return 0\n")
     lines = strip_solution(source, "01.f").splitlines()
-    stub = '        raise NotImplementedError("exercise 01.f: write your solution here")'
-    assert lines[3] == stub
-    assert lines[2].strip() == "### BEGIN SOLUTION" and lines[4].strip() == "### END SOLUTION"
+    assert lines[3:5] == ["        from dem_edu.grading import Unsolved",
+                          '        raise Unsolved("01.f")']
+    assert lines[2].strip() == "### BEGIN SOLUTION" and lines[5].strip() == "### END SOLUTION"
     assert "return 1" not in "\n".join(lines) and lines[-1] == "    return 0"
+
+
+def test_the_stub_raises_a_not_implemented_error_naming_the_exercise():
+    namespace: dict = {}
+    exec(strip_solution("def f(x):\n    ### BEGIN SOLUTION\n    return x\n"  # noqa: S102
+                        "    ### END SOLUTION\n", "07.f"), namespace)
+    with pytest.raises(NotImplementedError, match="exercise 07.f is not solved yet") as info:
+        namespace["f"](1.0)
+    assert type(info.value).__name__ == "Unsolved" and info.value.exercise == "07.f"
 
 
 @pytest.mark.parametrize(("source", "why"), [
@@ -103,7 +112,7 @@ def test_bad_markers_are_refused(source, why):
         strip_solution(source, "01.f")
 
 
-def test_release_changes_only_solutions_and_outputs(tmp_path):
+def test_release_changes_only_solutions_outputs_and_tags(tmp_path):
     original = json.loads(FIXTURE.read_text())
     original["cells"][1]["outputs"] = [{"output_type": "stream", "name": "stdout",
                                         "text": ["x\n"]}]
@@ -115,12 +124,16 @@ def test_release_changes_only_solutions_and_outputs(tmp_path):
             assert after["outputs"] == [] and after["execution_count"] is None
         exercise = before.get("metadata", {}).get("dem_edu", {}).get("exercise")
         if exercise:
-            assert "NotImplementedError" in "".join(after["source"])
+            assert f'raise Unsolved("{exercise}")' in "".join(after["source"])
         else:
             assert after["source"] == before["source"]
+        tags = after["metadata"].pop("tags", [])
+        # the last cell prints forward_difference(...): it raises in the student version
+        uses = "forward_difference(" in "".join(before["source"]) and not exercise
+        assert tags == (["raises-exception"] if uses and before["cell_type"] == "code" else [])
         assert after["metadata"] == before["metadata"]
     assert released["metadata"] == original["metadata"]
-    # the file on disk differs from the instructor's only in the solution lines
+    # the file on disk differs from the instructor's only in the solution lines and the tags
     [path] = release(FIXTURE, tmp_path)
     old, new = FIXTURE.read_text().splitlines(), path.read_text().splitlines()
     removed = [line for line in old if line not in new]

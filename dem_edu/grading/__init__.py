@@ -7,9 +7,13 @@ After an exercise cell, a notebook has a cell::
     from dem_edu.grading import check
     check("03.ftcs_step", ftcs_step)
 
-which runs the function's cell in a separate process, exactly as the instructor's grader does,
-and prints per check PASS/FAIL, the points and a message in physics terms, then the total. If no
-checks exist yet for the lesson, it says so.
+which runs the function's cell (after the cells tagged ``setup``) in a separate process, exactly
+as the instructor's grader does, and prints per check PASS/FAIL, the points and a message in
+physics terms, then the total. If no checks exist yet for the lesson, it says so.
+``from dem_edu.grading import hint; hint("03.ftcs_step")`` prints the next hint of an exercise
+each time (``Hint 1 of 3 for 03.ftcs_step: ...``); hints may cost points (below). In the
+released notebook an unsolved exercise raises :class:`Unsolved` (a ``NotImplementedError``),
+shown as one line; the cells that use it are tagged ``raises-exception`` so Run All goes on.
 
 For instructors
 ---------------
@@ -20,6 +24,22 @@ For instructors
     dem-edu check submission.ipynb --format json
     dem-edu grade submissions/ --report scores.csv   # a class; CSV columns
         # submission,lesson,check,points,max_points,message (one row per submission and check)
+    dem-edu grade submissions/ --gradebook gradebook.csv --feedback feedback/
+        # wide: submission (file stem), one column per exercise, total; one .md per submission
+    dem-edu grade submissions/ --checks instructor_checks/   # hidden checks: each module
+        # REPLACES the shipped checks of its lesson (extend the shipped EXERCISES to add)
+
+The full instructor guide is ``docs/instructor_guide.md``.
+
+* **Setup cells**: code cells tagged ``setup`` run in the grading child before the exercise
+  cell, in notebook order, in its namespace (an import cell tagged so gives the exercise ``np``).
+  Hidden functions are hidden before they run and stay hidden (``import``, ``importlib.reload``,
+  ``runpy`` of the module). A ``NameError`` for a name another cell defines (or np, plt...) is
+  explained in one line: tag that cell ``setup`` or import inside the exercise.
+* **Hints** cost ``"dem_edu": {"hint_cost": 0.5}`` points each (notebook metadata, default 0;
+  ``--hint-cost`` overrides): the grader counts the hint lines left in the cell outputs and
+  deducts per exercise, never below 0, as a row ``NN.name/hints``. This is honour-based: a
+  student who clears the outputs (or edits the metadata) is not charged.
 
 The checks are chosen from ids in the notebook (metadata ``"dem_edu": {"lesson": "NN"}`` and,
 per exercise cell, ``"dem_edu": {"exercise": "NN.short_name"}``), never from the file name; a
@@ -72,6 +92,16 @@ A lesson's checks are one module, ``dem_edu/grading/lesson03.py`` for lesson "03
   child in the order given, each with its own time limit (``Exercise(timeout=10.0)`` [s], which
   is also the limit for running the cell). A call that hangs is killed; the later calls of that
   exercise are then not run (their checks score zero with the reason).
+* ``hints=("first", "second", ...)``: ordered, shown one per :func:`hint` call.
+* ``vectorised=("small", "large")`` adds a check ``vectorised`` (1 point): the lines of the
+  student's own code run in call ``large`` (traced in the child with ``sys.settrace``, only for
+  these calls, only frames of the exercise and setup cells) may be at most twice those of
+  ``small``; a loop over the elements fails, naming both counts. Make ``large`` >= 20 times
+  larger. ``unchanged_inputs=True`` (or a list of call names) adds ``inputs_unchanged`` (1
+  point): the child compares each argument before and after the call and the check names the
+  one modified in place. For other points or factors use :func:`vectorised_check` and
+  :func:`unchanged_inputs_check` in ``checks``; a custom check reads ``r.line_count(name)``
+  and ``r.changed_inputs(name)`` of calls its ``Check(traces=..., watches=...)`` names.
 * :class:`Check` ``(name, points, test, message="")``: ``test(r)`` runs **in the grading
   process**, never in the child. ``r[name]`` is the value returned by call ``name``, decoded as
   plain data (float, int, NumPy array, tuple, list, str, None, or for a plotted exercise a
@@ -83,7 +113,10 @@ A lesson's checks are one module, ``dem_edu/grading/lesson03.py`` for lesson "03
   ``r[name]`` raises and the check scores zero with that reason; any other exception while
   judging (the student returned a string where a float was due) also scores zero. Helpers
   :func:`as_float`, :func:`as_array` (shape, finiteness), :func:`as_tuple` and
-  :func:`observed_order` turn a wrong type, a wrong shape or NaN into a clear message.
+  :func:`observed_order` turn a wrong type, a wrong shape or NaN into a clear message;
+  :func:`assert_close` ``(got, want, rtol=, atol=, input_desc="T = bump")`` and
+  :func:`first_mismatch` say where a result is wrong ("at T = bump, index 10: got 0, expected
+  0.3125"; NaN is a mismatch).
 * **Expected values come from the physics**: an analytical solution, an exact discrete
   identity, a conservation law, an order of accuracy, the seed's data, or an independent
   derivation in the check itself - never a float copied from the reference solution, and never
@@ -107,19 +140,20 @@ check (with ``NotImplementedError`` as the reason), and every wrong answer store
 ``tests/wrong_answers/NN/<name>.py`` loses points. A wrong-answer file is a whole replacement
 exercise cell (a valid Python module: imports and the wrong function) with a top-level
 ``EXERCISE = "NN.short_name"``; optionally ``FAILS = ["check_name", ...]`` lists checks that
-must fail. The wrong answer must run and return values (wrong in its physics, not a crash).
-At least five per lesson, realistic slips: a wrong stencil sign, alpha = kappa*dt/dx, an
-off-by-one time level, a missing factor 2...
+must fail and ``CAUSE = "regex"`` (or ``{"check_name": "regex"}``) what a failing message must
+match, so the suite proves the feedback names the cause. The wrong answer must run and return
+values (wrong in its physics, not a crash). At least five per lesson, realistic slips: a wrong
+stencil sign, alpha = kappa*dt/dx, an off-by-one time level, a missing factor 2...
 
 Isolation
 ---------
 Student code runs in ``sys.executable -I`` in a temporary folder and its own process group,
 with stdin closed, stdout/stderr captured and capped, a file-size and memory limit; only the
-exercise cells run (never the whole notebook). Results come back as JSON (never pickle) and
-are judged here, so patching the grader in the child, writing files, ``sys.exit``,
-``os._exit``, infinite loops, huge prints, NaN or garbage types cost the student the checks
-they break and nothing else. Out of scope: a student with a shell on the grading machine (run
-the grader as a user who cannot write the installed package).
+exercise cells and the cells tagged setup run (never the whole notebook). Results come back as
+JSON (never pickle) and are judged here, so patching the grader in the child, writing files,
+``sys.exit``, ``os._exit``, infinite loops, huge prints, NaN or garbage types cost the student
+the checks they break and nothing else. Out of scope: a student with a shell on the grading
+machine (run the grader as a user who cannot write the installed package).
 """
 
 from dem_edu.grading.checks import (
@@ -132,7 +166,11 @@ from dem_edu.grading.checks import (
                                     as_array,
                                     as_float,
                                     as_tuple,
+                                    assert_close,
+                                    first_mismatch,
                                     observed_order,
+                                    unchanged_inputs_check,
+                                    vectorised_check,
 )
 from dem_edu.grading.codec import AxesData, FigureData, LineData, ScatterData
 from dem_edu.grading.grader import check, grade_notebook, grade_notebooks, grade_source
@@ -146,9 +184,11 @@ from dem_edu.grading.registry import (
 )
 from dem_edu.grading.release import release
 from dem_edu.grading.report import SubmissionResult
+from dem_edu.grading.student import Unsolved, hint
 
 __all__ = ["AxesData", "Call", "CallFailed", "Check", "CheckResult", "Exercise", "FigureData",
            "GraderError", "LessonChecks", "LineData", "NoChecks", "Results", "ScatterData",
-           "SubmissionResult", "as_array", "as_float", "as_tuple", "check", "grade_notebook",
-           "grade_notebooks", "grade_source", "load_lesson", "observed_order", "register_lesson",
-           "release", "unregister_lesson"]
+           "SubmissionResult", "Unsolved", "as_array", "as_float", "as_tuple", "assert_close",
+           "check", "first_mismatch", "grade_notebook", "grade_notebooks", "grade_source",
+           "hint", "load_lesson", "observed_order", "register_lesson", "release",
+           "unchanged_inputs_check", "unregister_lesson", "vectorised_check"]

@@ -26,7 +26,8 @@ from dem_edu.fd import convergence
 from dem_edu.grading.codec import CodecError, encode
 
 __all__ = ["Call", "CallFailed", "Check", "CheckResult", "Exercise", "Results", "as_array",
-           "as_float", "as_tuple", "observed_order"]
+           "as_float", "as_tuple", "assert_close", "first_mismatch", "observed_order",
+           "unchanged_inputs_check", "vectorised_check"]
 
 _EXERCISE_ID = re.compile(r"^[0-9]{2}\.[A-Za-z_][A-Za-z0-9_]*$")
 _NAME = re.compile(r"^[A-Za-z0-9_.\-]+$")
@@ -65,8 +66,10 @@ class Results(Mapping):
     :class:`CallFailed`, which scores the check zero with the reason."""
 
     def __init__(self, values: Mapping[str, Any], errors: Mapping[str, str],
-                 calls: Mapping[str, Call]):
+                 calls: Mapping[str, Call], lines: Mapping[str, int | None] | None = None,
+                 changed: Mapping[str, Sequence[str]] | None = None):
         self._values, self._errors, self.calls = dict(values), dict(errors), dict(calls)
+        self._lines, self._changed = dict(lines or {}), dict(changed or {})
 
     def __getitem__(self, name: str):
         if name in self._errors:
@@ -86,6 +89,29 @@ class Results(Mapping):
     def error(self, name: str) -> str | None:
         """Why the call ``name`` failed, or None if it returned a value."""
         return self._errors.get(name)
+
+    def line_count(self, name: str) -> int:
+        """How many lines of the student's own code (exercise and setup cells) ran during the
+        call ``name``, counted in the child. Only for calls a check ``traces`` (see
+        :func:`vectorised_check`); a failed call raises :class:`CallFailed`."""
+        self[name]                      # a failed call: CallFailed with the reason
+        if name not in self._lines:
+            raise KeyError(f"call {name!r} was not traced: list it in a check's traces")
+        count = self._lines[name]
+        if count is None:
+            raise AssertionError(f"the lines run in call {name!r} could not be counted (the "
+                                 f"code switched the line tracing off)")
+        return count
+
+    def changed_inputs(self, name: str) -> tuple[str, ...]:
+        """The arguments (by parameter name) the call ``name`` modified in place, compared in
+        the child before and after the call. Only for calls a check ``watches`` (see
+        :func:`unchanged_inputs_check`); a failed call raises :class:`CallFailed`."""
+        self[name]
+        if name not in self._changed:
+            raise KeyError(f"the inputs of call {name!r} were not watched: list it in a "
+                           f"check's watches")
+        return tuple(self._changed[name])
 
 
 @dataclass(frozen=True)
@@ -115,8 +141,16 @@ class Check:
     points: float
     test: Callable[[Results], Any]
     message: str = ""
+    traces: tuple[str, ...] = ()       # calls whose lines run are counted (Results.line_count)
+    watches: tuple[str, ...] = ()      # calls whose inputs are compared ("*": every call)
 
     def __post_init__(self):
+        for field_name in ("traces", "watches"):
+            value = getattr(self, field_name)
+            if isinstance(value, str) or not all(isinstance(v, str) for v in value):
+                raise ValueError(f"Check {self.name!r}: {field_name} must be a tuple of call "
+                                 f"names")
+            object.__setattr__(self, field_name, tuple(value))
         if not isinstance(self.name, str) or not _NAME.match(self.name):
             raise ValueError(f"Check name = {self.name!r} is not allowed: use letters, digits, "
                              f"'_', '-' and '.'")
@@ -171,6 +205,9 @@ class Exercise:
     checks: Sequence[Check]
     hidden: Sequence[str] = ()
     timeout: float = 10.0
+    hints: Sequence[str] = ()
+    vectorised: Sequence[str] | None = None
+    unchanged_inputs: bool | Sequence[str] = False
 
     def __post_init__(self):
         if not isinstance(self.id, str) or not _EXERCISE_ID.match(self.id):
@@ -183,6 +220,7 @@ class Exercise:
         checks = tuple(self.checks)
         if not checks or not all(isinstance(c, Check) for c in checks):
             raise ValueError(f"Exercise {self.id}: checks must be a non-empty list of Check")
+        checks = self._with_rules(checks)
         names = [c.name for c in checks]
         if len(set(names)) != len(names):
             raise ValueError(f"Exercise {self.id}: two checks share a name: {names}")
@@ -192,9 +230,56 @@ class Exercise:
                              f"as 'dem_edu.heat.ftcs_step'")
         if not isinstance(self.timeout, (int, float)) or not self.timeout > 0:
             raise ValueError(f"Exercise {self.id}: timeout = {self.timeout!r} must be > 0 [s]")
+        if isinstance(self.hints, str) or not all(
+                isinstance(h, str) and h.strip() for h in self.hints):
+            raise ValueError(f"Exercise {self.id}: hints must be a list of non-empty strings, "
+                             f"in the order they are shown")
+        for c in checks:
+            unknown = [n for n in (*c.traces, *c.watches) if n != "*" and n not in self.calls]
+            if unknown:
+                raise ValueError(f"Exercise {self.id}: check {c.name!r} reads calls "
+                                 f"{unknown} that are not among the calls {list(self.calls)}")
         object.__setattr__(self, "calls", dict(self.calls))
         object.__setattr__(self, "checks", checks)
         object.__setattr__(self, "hidden", tuple(self.hidden))
+        object.__setattr__(self, "hints", tuple(self.hints))
+
+    def _with_rules(self, checks: tuple[Check, ...]) -> tuple[Check, ...]:
+        """Append the checks the ``vectorised`` and ``unchanged_inputs`` shorthands ask for
+        (once: an exercise copied with ``dataclasses.replace`` keeps one of each)."""
+        names = {c.name for c in checks}
+        extra = []
+        if self.vectorised is not None:
+            pair = self.vectorised
+            if isinstance(pair, str) or len(tuple(pair)) != 2 or \
+                    not all(isinstance(n, str) and n in self.calls for n in pair):
+                raise ValueError(f"Exercise {self.id}: vectorised = {pair!r} must name two of "
+                                 f"the calls {list(self.calls)}: (small, large)")
+            if "vectorised" not in names:
+                extra.append(vectorised_check(*pair))
+        watched = self.unchanged_inputs
+        if watched is not False and watched is not None:
+            if watched is True:
+                watched = ("*",)
+            elif isinstance(watched, str) or not all(
+                    isinstance(n, str) and n in self.calls for n in watched):
+                raise ValueError(f"Exercise {self.id}: unchanged_inputs = {watched!r} must be "
+                                 f"True or a list of the calls {list(self.calls)}")
+            if "inputs_unchanged" not in names:
+                extra.append(unchanged_inputs_check(tuple(watched)))
+        return (*checks, *extra)
+
+    @property
+    def traced_calls(self) -> tuple[str, ...]:
+        """The calls whose lines run the child counts (for checks that ``traces`` them)."""
+        return tuple(n for n in self.calls if any(n in c.traces for c in self.checks))
+
+    @property
+    def watched_calls(self) -> tuple[str, ...]:
+        """The calls whose inputs the child compares before and after the call."""
+        every = any("*" in c.watches for c in self.checks)
+        return tuple(n for n in self.calls
+                     if every or any(n in c.watches for c in self.checks))
 
     @property
     def lesson(self) -> str:
@@ -207,10 +292,12 @@ class Exercise:
     def check_ids(self) -> list[str]:
         return [f"{self.id}/{c.name}" for c in self.checks]
 
-    def judge(self, values: Mapping[str, Any], errors: Mapping[str, str] | None = None
-              ) -> list[CheckResult]:
-        """Score every check on the returned ``values`` (and the ``errors`` of failed calls)."""
-        results = Results(values, errors or {}, self.calls)
+    def judge(self, values: Mapping[str, Any], errors: Mapping[str, str] | None = None,
+              lines: Mapping[str, int | None] | None = None,
+              changed: Mapping[str, Sequence[str]] | None = None) -> list[CheckResult]:
+        """Score every check on the returned ``values`` (and the ``errors`` of failed calls,
+        the ``lines`` counted in traced calls, the inputs ``changed`` by watched calls)."""
+        results = Results(values, errors or {}, self.calls, lines, changed)
         return [check.judge(results, self.id) for check in self.checks]
 
     def fail_all(self, reason: str) -> list[CheckResult]:
@@ -285,3 +372,102 @@ def observed_order(h: Sequence[float], error: Sequence[float]) -> float:
     if np.any(e == 0) or not np.all(np.isfinite(e)):
         raise AssertionError("an error is zero, NaN or inf: no order can be measured")
     return convergence.observed_order(h, e).order
+
+
+def _where(index: tuple, shape: tuple) -> str:
+    return "" if not shape else f"index {index[0] if len(index) == 1 else index}"
+
+
+def first_mismatch(got, want, *, rtol: float = 1e-9, atol: float = 1e-12,
+                   input_desc: str = "") -> str | None:
+    """Where ``got`` first differs from ``want`` beyond ``atol + rtol*|want|``: a message such
+    as ``"at T = bump, index 10: got 0, expected 0.3125"``, or None if they agree everywhere.
+
+    ``got`` must have the shape of ``want`` (else the message says so); NaN or inf where a
+    finite value is expected is a mismatch. ``input_desc`` names the input ("T = bump").
+
+    >>> first_mismatch([1.0, 2.0, float("nan")], [1.0, 2.0, 3.0], input_desc="x = ramp")
+    'at x = ramp, index 2: got nan, expected 3'
+    >>> first_mismatch([1.0, 2.0], [1.0, 2.0]) is None
+    True
+    """
+    where = f"at {input_desc}, " if input_desc else ""
+    try:
+        g = np.asarray(got, dtype=float)
+    except (TypeError, ValueError):
+        return f"{where}the value is {_kind(got)}, expected numbers"
+    w = np.asarray(want, dtype=float)
+    if g.shape != w.shape:
+        return f"{where}got shape {g.shape}, expected {w.shape}"
+    with np.errstate(all="ignore"):
+        ok = np.abs(g - w) <= atol + rtol * np.abs(w)      # NaN compares False: a mismatch
+        ok |= (g == w) & ~np.isnan(w)                      # equal infinities agree
+    if np.all(ok):
+        return None
+    index = tuple(int(i) for i in np.argwhere(~ok)[0])
+    place = (_where(index, w.shape) + ": ") if w.shape else ""
+    prefix = (where + place) if place else (where.rstrip(", ") + ": " if where else "")
+    return f"{prefix}got {g[index]:.6g}, expected {w[index]:.6g}"
+
+
+def assert_close(got, want, *, rtol: float = 1e-9, atol: float = 1e-12,
+                 input_desc: str = "", what: str = "the returned value") -> np.ndarray:
+    """``got`` as a float array (:func:`as_array`, of the shape of ``want``) that agrees with
+    ``want`` within ``atol + rtol*|want|`` everywhere, else ``AssertionError`` naming the first
+    place it does not (:func:`first_mismatch`). Returns the array."""
+    w = np.asarray(want, dtype=float)
+    arr = got
+    if not (isinstance(got, np.ndarray) or isinstance(got, (list, tuple))):
+        if w.ndim == 0:
+            arr = np.asarray(as_float(got, what))
+        else:
+            as_array(got, shape=w.shape, what=what)
+    else:
+        try:
+            arr = np.asarray(got, dtype=float)
+        except (TypeError, ValueError):
+            as_array(got, what=what)            # raises with the reason
+    problem = first_mismatch(arr, w, rtol=rtol, atol=atol, input_desc=input_desc)
+    if problem is not None:
+        raise AssertionError(problem)
+    return np.asarray(arr, dtype=float)
+
+
+def vectorised_check(small: str, large: str, points: float = 1, factor: float = 2.0,
+                     message: str = "use array operations instead of a Python loop over the "
+                                    "elements") -> Check:
+    """A :class:`Check` named ``vectorised``: the lines of the student's own code that run
+    (counted in the child, line events of the exercise and setup cells only) must not grow
+    with the input size: call ``large`` (a much larger input) may run at most ``factor`` times
+    the lines of call ``small``. Make ``large`` at least 20 times larger than ``small``."""
+    if not factor >= 1:
+        raise ValueError(f"vectorised_check: factor = {factor!r} must be >= 1")
+
+    def _vectorised(r: Results):
+        n_small, n_large = r.line_count(small), r.line_count(large)
+        if not n_large <= factor * max(n_small, 1):
+            return (f"not vectorised: your code ran {n_large} lines for call {large!r} but "
+                    f"{n_small} for the smaller input {small!r} (the count grows with the "
+                    f"input)")
+        return None
+
+    return Check("vectorised", points, _vectorised, message, traces=(small, large))
+
+
+def unchanged_inputs_check(calls: Sequence[str] = ("*",), points: float = 1,
+                           message: str = "work on a copy (e.g. arr.copy()) instead of "
+                                          "changing the caller's array") -> Check:
+    """A :class:`Check` named ``inputs_unchanged``: no call in ``calls`` (default: every call)
+    may modify an argument in place (compared in the child before and after each call)."""
+    calls = tuple(calls)
+
+    def _unchanged(r: Results):
+        names = r.calls if "*" in calls else calls
+        for name in names:
+            changed = r.changed_inputs(name)
+            if changed:
+                which = ", ".join(repr(c) for c in changed)
+                return f"call {name!r} changed its input argument {which} in place"
+        return None
+
+    return Check("inputs_unchanged", points, _unchanged, message, watches=calls)

@@ -1,21 +1,24 @@
 """The ``check``, ``grade`` and ``release`` subcommands of ``dem-edu``.
 
 ``dem-edu check NOTEBOOK`` prints a per-check table and the total (``--format json``: one
-object); ``dem-edu grade NOTEBOOK|FOLDER... --report scores.csv`` grades a class, continuing past
-broken submissions (``--format json``: a list); ``dem-edu release LESSONS_DIR --out DIR`` writes
-the student versions. Exit status: 0 whenever grading completed (whatever the scores), 2 for bad
-usage (``ValueError``, printed by :func:`dem_edu.cli.main`), 1 for a failure of the grader
-itself (a broken check module, a child process that cannot start).
+object); ``dem-edu grade NOTEBOOK|FOLDER... --report scores.csv --gradebook gradebook.csv
+--feedback FEEDBACK_DIR`` grades a class, continuing past broken submissions (``--format
+json``: a list), into a long report, a wide gradebook and one Markdown feedback file per
+submission; every output path is checked before grading starts. ``dem-edu release LESSONS_DIR
+--out DIR`` writes the student versions. Exit status: 0 whenever grading completed (whatever
+the scores), 2 for bad usage (``ValueError``, printed by :func:`dem_edu.cli.main`), 1 for a
+failure of the grader itself (a broken check module, a child process that cannot start).
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 from pathlib import Path
 
-from dem_edu.grading.registry import GraderError, register_lesson
+from dem_edu.grading.registry import GraderError, load_checks, register_lesson
 
 __all__ = ["register"]
 
@@ -39,6 +42,17 @@ def _jobs(text: str) -> int:
         raise argparse.ArgumentTypeError(f"--jobs = {text!r}: not an integer") from None
     if value < 1:
         raise argparse.ArgumentTypeError(f"--jobs = {text}: must be an integer >= 1")
+    return value
+
+
+def _points(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--hint-cost = {text!r}: not a number") from None
+    if not math.isfinite(value) or value < 0:
+        raise argparse.ArgumentTypeError(f"--hint-cost = {text}: must be a number of points "
+                                         f">= 0")
     return value
 
 
@@ -80,14 +94,54 @@ def _common(p: argparse.ArgumentParser) -> None:
                         "exercise's own (default: the exercise's, usually 10 s)")
     p.add_argument("--lesson", type=_lesson, default=None, metavar="NN",
                    help="grade as this lesson, whatever the notebook metadata says")
-    p.add_argument("--checks", default=None, metavar="FILE.py",
-                   help="a module of checks (defining EXERCISES) to use for its lesson "
-                        "instead of dem_edu.grading.lessonNN")
+    p.add_argument("--checks", default=None, metavar="FILE.py|DIR",
+                   help="a module of checks (defining EXERCISES), or a folder of such "
+                        "modules (one per lesson): each REPLACES the shipped "
+                        "dem_edu.grading.lessonNN of its lesson; to add hidden checks to the "
+                        "shipped ones, import its EXERCISES in the module and extend them")
+    p.add_argument("--hint-cost", type=_points, default=None, metavar="POINTS",
+                   help="points deducted per hint shown, replacing the notebook's "
+                        "dem_edu.hint_cost (default: the notebook's, else 0)")
 
 
 def _setup(args) -> None:
     if args.checks:
-        register_lesson(args.checks)
+        for checks in load_checks(args.checks):
+            register_lesson(checks)
+
+
+def _writable_file(flag: str, value: str | None) -> None:
+    """A file the command will write: refuse a folder, a missing or unwritable folder."""
+    if not value:
+        return
+    path = Path(value)
+    if path.is_dir():
+        raise ValueError(f"{flag} = {value!r} is a folder; give a file name such as "
+                         f"{'gradebook.csv' if 'gradebook' in flag else 'scores.csv'}")
+    parent = path.resolve().parent
+    if not parent.is_dir():
+        raise ValueError(f"{flag} = {value!r}: its folder {str(parent)!r} does not exist")
+    if path.exists() and not os.access(path, os.W_OK) or not os.access(parent, os.W_OK):
+        raise ValueError(f"{flag} = {value!r}: not writable (no permission)")
+
+
+def _writable_folder(flag: str, value: str | None) -> None:
+    """A folder the command will write files into (created if it does not exist)."""
+    if not value:
+        return
+    path = Path(value)
+    if path.exists() and not path.is_dir():
+        raise ValueError(f"{flag} = {value!r} is an existing file; a folder is needed")
+    if path.is_dir():
+        if not os.access(path, os.W_OK | os.X_OK):
+            raise ValueError(f"{flag} = {value!r}: the folder is not writable (no permission)")
+        return
+    parent = path.resolve().parent
+    if not parent.is_dir():
+        raise ValueError(f"{flag} = {value!r}: its folder {str(parent)!r} does not exist")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise ValueError(f"{flag} = {value!r} cannot be created: {str(parent)!r} is not "
+                         f"writable (no permission)")
 
 
 def _cmd_check(args) -> int:
@@ -100,7 +154,8 @@ def _cmd_check(args) -> int:
     [path] = _submissions([args.notebook])
     try:
         _setup(args)
-        result = grade_notebook(path, lesson=args.lesson, timeout=args.timeout, jobs=args.jobs)
+        result = grade_notebook(path, lesson=args.lesson, timeout=args.timeout, jobs=args.jobs,
+                                hint_cost=args.hint_cost)
     except GraderError as exc:
         return _grader_failure(str(exc))
     sys.stdout.write(to_json(result) if args.format == "json" else format_table(result))
@@ -111,14 +166,22 @@ def _cmd_check(args) -> int:
 
 def _cmd_grade(args) -> int:
     from dem_edu.grading.grader import grade_notebooks
-    from dem_edu.grading.report import format_summary, to_json, write_csv
+    from dem_edu.grading.report import (
+        format_summary,
+        to_json,
+        write_csv,
+        write_feedback,
+        write_gradebook,
+    )
 
     paths = _submissions(args.notebooks)
-    if args.report and Path(args.report).is_dir():
-        raise ValueError(f"--report = {args.report!r} is a folder; give a file name such as "
-                         f"scores.csv")
-    if args.report and not Path(args.report).resolve().parent.is_dir():
-        raise ValueError(f"--report = {args.report!r}: its folder does not exist")
+    _writable_file("--report", args.report)
+    _writable_file("--gradebook", args.gradebook)
+    _writable_folder("--feedback", args.feedback)
+    if args.report and args.gradebook and \
+            Path(args.report).resolve() == Path(args.gradebook).resolve():
+        raise ValueError(f"--gradebook = {args.gradebook!r} is the --report file; give two "
+                         f"file names")
     progress = None
     if args.format == "table" and not args.quiet:
         def progress(r):
@@ -127,11 +190,15 @@ def _cmd_grade(args) -> int:
     try:
         _setup(args)
         results = grade_notebooks(paths, lesson=args.lesson, timeout=args.timeout,
-                                  jobs=args.jobs, progress=progress)
+                                  jobs=args.jobs, progress=progress, hint_cost=args.hint_cost)
     except GraderError as exc:
         return _grader_failure(str(exc))
     if args.report:
         write_csv(args.report, results)
+    if args.gradebook:
+        write_gradebook(args.gradebook, results)
+    if args.feedback:
+        write_feedback(args.feedback, results)
     sys.stdout.write(to_json(results) if args.format == "json" else format_summary(results))
     errors = [e for r in results for e in r.grader_errors]
     if errors:
@@ -159,13 +226,22 @@ def register(sub) -> None:
     p.set_defaults(func=_cmd_check)
 
     g = sub.add_parser("grade", help="grade a class's submissions into a CSV report",
-                       description="Grade many submissions (notebooks, or folders of them), "
-                                   "continuing past broken ones; one CSV row per submission "
-                                   "and check.")
+                       description="Grade many submissions (notebooks, or folders of them, "
+                                   "searched recursively), continuing past broken ones, into "
+                                   "a long CSV report, a gradebook and feedback files. Bad "
+                                   "output paths are refused before grading starts.")
     g.add_argument("notebooks", nargs="+", metavar="NOTEBOOK")
     g.add_argument("--report", default=None, metavar="CSV",
-                   help="write the report here (columns submission,lesson,check,points,"
-                        "max_points,message), atomically")
+                   help="write the long report here (columns submission,lesson,check,points,"
+                        "max_points,message; one row per submission and check), atomically")
+    g.add_argument("--gradebook", default=None, metavar="CSV",
+                   help="write the gradebook here: one row per submission (column "
+                        "submission = the file stem), one column per exercise with its "
+                        "points, and total")
+    g.add_argument("--feedback", default=None, metavar="DIR",
+                   help="write one Markdown feedback file per submission into this folder "
+                        "(created if needed): per check PASS/FAIL, points and message, hints "
+                        "deducted, total")
     _common(g)
     g.add_argument("--jobs", type=_jobs, default=None,
                    help="worker processes at a time (default: the CPUs available)")

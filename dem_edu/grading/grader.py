@@ -11,9 +11,12 @@ from __future__ import annotations
 import ast
 import inspect
 import linecache
+import math
 import os
+import re
+import sys
 import textwrap
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
 
 from dem_edu.grading.checks import CheckResult, Exercise
@@ -29,7 +32,45 @@ from dem_edu.grading.registry import GraderError, LessonChecks, NoChecks, load_l
 from dem_edu.grading.report import SubmissionResult
 from dem_edu.grading.sandbox import run_calls
 
-__all__ = ["check", "default_jobs", "grade_notebook", "grade_notebooks", "grade_source"]
+__all__ = ["COMMON_ALIASES", "check", "default_jobs", "explain_name_error", "grade_notebook",
+           "grade_notebooks", "grade_source", "hint_deductions"]
+
+#: names a notebook usually imports: a NameError for one of them is explained even when the
+#: notebook defining it is not at hand (the in-notebook ``check``)
+COMMON_ALIASES = {"np": "import numpy as np", "plt": "import matplotlib.pyplot as plt",
+                  "math": "import math", "sp": "import sympy as sp", "pd": "import pandas as pd",
+                  "scipy": "import scipy", "mpl": "import matplotlib as mpl",
+                  "Figure": "from matplotlib.figure import Figure"}
+_NAME_ERROR = re.compile(r"NameError: name '([A-Za-z_][A-Za-z0-9_]*)' is not defined")
+
+
+def explain_name_error(message: str, names: Mapping[str, str] | None = None) -> str:
+    """``message`` in one line saying why a name is missing when the grader runs only the
+    exercise and setup cells: if it reports a ``NameError`` for a name bound in another cell
+    of the notebook (``names``: name -> the import binding it, or ``""``) or a common module
+    alias (np, plt...). Other messages are returned unchanged.
+
+    >>> explain_name_error("NameError: name 'np' is not defined (line 3 of the exercise cell)")
+    "name 'np' is not defined (line 3 of the exercise cell): the grader runs only the exercise \
+cells and cells tagged setup; import np inside the exercise (import numpy as np) or tag the \
+import cell 'setup'"
+    """
+    m = _NAME_ERROR.search(message or "")
+    if m is None:
+        return message
+    name = m.group(1)
+    names = names or {}
+    if name not in names and name not in COMMON_ALIASES:
+        return message
+    how = names.get(name) or COMMON_ALIASES.get(name, "")
+    rest = message[m.end():].strip()
+    where = f" {rest}" if rest.startswith("(") else ""
+    if how:
+        todo = f"import {name} inside the exercise ({how}) or tag the import cell 'setup'"
+    else:
+        todo = f"define {name} inside the exercise or tag the cell that defines it 'setup'"
+    return (f"name '{name}' is not defined{where}: the grader runs only the exercise cells and "
+            f"cells tagged setup; {todo}")
 
 
 def default_jobs() -> int:
@@ -41,8 +82,12 @@ def default_jobs() -> int:
 
 
 def grade_source(exercise: Exercise, source: str, function: str | None = None,
-                 timeout: float | None = None) -> tuple[list[CheckResult], list[str]]:
-    """Run one exercise cell's ``source`` in a child and judge it here.
+                 timeout: float | None = None, *, setup: Sequence[tuple[int, str]] = (),
+                 names: Mapping[str, str] | None = None
+                 ) -> tuple[list[CheckResult], list[str]]:
+    """Run one exercise cell's ``source`` in a child (after the ``setup`` cells: (cell number,
+    source)) and judge it here. ``names``: the names bound in the notebook's other cells, to
+    explain a ``NameError`` (:func:`explain_name_error`).
 
     Returns the check results and the grader errors (empty unless the grader itself failed).
     """
@@ -52,10 +97,40 @@ def grade_source(exercise: Exercise, source: str, function: str | None = None,
     except NotebookError as exc:
         return exercise.fail_all(str(exc)), []
     outcome = run_calls(exercise.id, source, name, exercise.calls, exercise.hidden,
-                        timeout if timeout is not None else exercise.timeout)
+                        timeout if timeout is not None else exercise.timeout,
+                        setup=setup, traced=exercise.traced_calls,
+                        watched=exercise.watched_calls)
     if outcome.grader_error:
         return exercise.fail_all(f"not graded: {outcome.grader_error}"), [outcome.grader_error]
-    return exercise.judge(outcome.values, outcome.errors), []
+    errors = {k: explain_name_error(v, names) for k, v in outcome.errors.items()}
+    return exercise.judge(outcome.values, errors, outcome.lines, outcome.changed), []
+
+
+def hint_deductions(nb: Notebook, exercises: Sequence[Exercise],
+                    results: Sequence[CheckResult], cost: float | None = None
+                    ) -> list[CheckResult]:
+    """One row ``NN.name/hints`` per exercise whose hints were shown in ``nb`` (counted from
+    the hint outputs left in the cells), when hints cost points: ``cost`` per hint (default:
+    the notebook's ``dem_edu.hint_cost``), never taking an exercise below 0. The row has
+    ``max_points`` 0 and negative ``points``."""
+    cost = nb.hint_cost() if cost is None else cost
+    if not cost > 0:
+        return []
+    shown = nb.hints_shown()
+    rows = []
+    for ex in exercises:
+        numbers = {k for k in shown.get(ex.id, ()) if 1 <= k <= len(ex.hints)}
+        if not numbers:
+            continue
+        earned = sum(r.points for r in results if r.id.startswith(ex.id + "/"))
+        deduct = min(cost * len(numbers), max(earned, 0.0))
+        plural = "s" if len(numbers) != 1 else ""
+        rows.append(CheckResult(f"{ex.id}/hints", -deduct, 0, True,
+                                f"{len(numbers)} hint{plural} shown at {cost:g} point"
+                                f"{'s' if cost != 1 else ''} each: -{deduct:g}"
+                                + (" (the exercise cannot go below 0)"
+                                   if deduct < cost * len(numbers) else "")))
+    return rows
 
 
 def _whole(checks: LessonChecks, reason: str) -> tuple[CheckResult, ...]:
@@ -88,16 +163,21 @@ def _plan(path: str, lesson: str | None, checks: dict[str, LessonChecks]):
 def grade_notebooks(paths: Sequence[str | os.PathLike], *, lesson: str | None = None,
                     timeout: float | None = None, jobs: int | None = None,
                     only: Sequence[str] | None = None,
-                    progress: Callable[[SubmissionResult], None] | None = None
-                    ) -> list[SubmissionResult]:
+                    progress: Callable[[SubmissionResult], None] | None = None,
+                    hint_cost: float | None = None) -> list[SubmissionResult]:
     """Grade every notebook in ``paths`` (in that order) and return one result each.
 
     ``lesson`` forces the lesson (else each notebook's metadata decides; an unreadable
     submission takes the lesson the others agree on); ``timeout`` [s] overrides every
     exercise's time limit; ``jobs`` is the number of workers (default: the CPUs available);
-    ``only`` restricts grading to these exercise ids. Raises :class:`GraderError` only for a
+    ``only`` restricts grading to these exercise ids; ``hint_cost`` [points per hint shown]
+    replaces each notebook's ``dem_edu.hint_cost``. Raises :class:`GraderError` only for a
     broken check module.
     """
+    if hint_cost is not None and (isinstance(hint_cost, bool) or
+                                  not isinstance(hint_cost, (int, float)) or
+                                  not (0 <= hint_cost < math.inf)):
+        raise ValueError(f"hint_cost = {hint_cost!r} must be a number of points >= 0")
     paths = [str(p) for p in paths]
     checks: dict[str, LessonChecks] = {}
     plans = [_plan(p, lesson, checks) for p in paths]
@@ -107,24 +187,25 @@ def grade_notebooks(paths: Sequence[str | os.PathLike], *, lesson: str | None = 
         plans = [_plan(p, agreed, checks) if plan[2] is None else plan
                  for p, plan in zip(paths, plans, strict=True)]
 
-    tasks = []   # (submission index, exercise, source or None, reason)
+    tasks = []   # (submission index, exercise, source or None, reason, setup, names)
     for i, (_, lc, nb, _reason) in enumerate(plans):
         if lc is None or nb is None:
             continue
+        setup, names = nb.setup_cells(), nb.other_names()
         for ex in lc.exercises.values():
             if only is not None and ex.id not in only:
                 continue
             cell = nb.find_exercise(ex.id)
             tasks.append((i, ex, cell.source if cell else None,
                           "" if cell else f"no exercise cell {ex.id} in the notebook (cell "
-                                              f"metadata dem_edu.exercise)"))
+                                              f"metadata dem_edu.exercise)", setup, names))
 
     def work(task):
-        i, ex, source, reason = task
+        i, ex, source, reason, setup, names = task
         if source is None:
             return i, ex.fail_all(reason), []
         try:
-            return (i, *grade_source(ex, source, timeout=timeout))
+            return (i, *grade_source(ex, source, timeout=timeout, setup=setup, names=names))
         except Exception as exc:  # noqa: BLE001 - a grader fault must not stop the class
             msg = f"grader error while grading {ex.id}: {type(exc).__name__}: {exc}"
             return i, ex.fail_all(msg), [msg]
@@ -146,7 +227,17 @@ def grade_notebooks(paths: Sequence[str | os.PathLike], *, lesson: str | None = 
                 r for ex in lc.exercises.values() if ex.id in only
                 for r in ex.fail_all(reason))
         else:
+            graded = [ex for ex in lc.exercises.values() if only is None or ex.id in only]
             rows = tuple(per[i])
+            deductions = hint_deductions(nb, graded, rows, hint_cost)
+            if deductions:      # each deduction right after its exercise's checks
+                after = {d.id.rsplit("/", 1)[0]: d for d in deductions}
+                ordered = []
+                for ex in graded:
+                    ordered += [r for r in rows if r.id.startswith(ex.id + "/")]
+                    if ex.id in after:
+                        ordered.append(after[ex.id])
+                rows = tuple(ordered)
         result = SubmissionResult(paths[i], use, rows, tuple(errors[i]))
         if progress is not None:
             progress(result)
@@ -182,6 +273,30 @@ def _function_source(func) -> str | None:
     except (SyntaxError, OSError, TypeError):
         return None
     return "\n".join([*(s for s in imports if s), body])
+
+
+def _kernel_context() -> tuple[list[tuple[int, str]], dict[str, str]]:
+    """In a notebook: the setup cells of the saved notebook (when the kernel knows its file:
+    ``__session__``, ``__vsc_ipynb_file__`` or ``JPY_SESSION_NAME``) and the names the student
+    defined in the kernel (to explain a ``NameError``)."""
+    ipython = sys.modules.get("IPython")
+    shell = ipython.get_ipython() if ipython is not None and \
+        hasattr(ipython, "get_ipython") else None
+    user_ns = getattr(shell, "user_ns", None) or {}
+    names = {k: "" for k in user_ns if isinstance(k, str) and not k.startswith("_")}
+    setup: list[tuple[int, str]] = []
+    for candidate in (user_ns.get("__session__"), user_ns.get("__vsc_ipynb_file__"),
+                      os.environ.get("JPY_SESSION_NAME")):
+        if isinstance(candidate, str) and candidate.endswith(".ipynb") and \
+                os.path.isfile(candidate):
+            try:
+                nb = read_notebook(candidate)
+            except NotebookError:
+                continue
+            setup = nb.setup_cells()
+            names.update(nb.other_names())
+            break
+    return setup, names
 
 
 def _in_process(exercise: Exercise, func) -> list[CheckResult]:
@@ -228,8 +343,9 @@ def check(exercise_id: str, func, *, timeout: float | None = None) -> None:
         note = "  (run in this process: your function's source could not be found)"
         results = _in_process(exercise, func)
     else:
+        setup, names = _kernel_context()
         results, errors = grade_source(exercise, source, getattr(func, "__name__", None),
-                                       timeout)
+                                       timeout, setup=setup, names=names)
         if errors:
             note = f"  (grader error: {errors[0]})"
     score = sum(r.points for r in results)

@@ -23,13 +23,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-__all__ = ["BEGIN", "END", "ExerciseCell", "Notebook", "NotebookError", "cell_source",
-           "function_name", "parse_notebook", "read_notebook", "replace_exercise_source",
-           "runnable_source", "write_notebook"]
+__all__ = ["BEGIN", "END", "SETUP_TAG", "ExerciseCell", "Notebook", "NotebookError",
+           "bound_names", "cell_source", "cell_tags", "function_name", "parse_notebook",
+           "read_notebook", "replace_exercise_source", "runnable_source", "write_notebook"]
 
 BEGIN = "### BEGIN SOLUTION"
 END = "### END SOLUTION"
 MAX_BYTES = 50_000_000          # a notebook larger than this is refused, not read
+SETUP_TAG = "setup"             # a code cell tagged so runs before the exercise cells when graded
 LESSON_ID = re.compile(r"^[0-9]{2}$")
 EXERCISE_ID = re.compile(r"^([0-9]{2})\.([A-Za-z_][A-Za-z0-9_]*)$")
 
@@ -52,6 +53,45 @@ def _set_source(cell: dict, text: str) -> None:
         cell["source"] = text.splitlines(keepends=True)
     else:
         cell["source"] = text
+
+
+def cell_tags(cell: dict) -> list[str]:
+    """The cell's tags (metadata ``tags``), strings only."""
+    meta = cell.get("metadata") if isinstance(cell, dict) else None
+    tags = meta.get("tags") if isinstance(meta, dict) else None
+    return [t for t in tags if isinstance(t, str)] if isinstance(tags, list) else []
+
+
+def _exercise_id(cell: dict) -> str | None:
+    meta = cell.get("metadata") if isinstance(cell, dict) else None
+    dem = meta.get("dem_edu") if isinstance(meta, dict) else None
+    ex_id = dem.get("exercise") if isinstance(dem, dict) else None
+    return ex_id if isinstance(ex_id, str) else None
+
+
+def bound_names(source: str) -> dict[str, str]:
+    """The names a cell binds (assignments, definitions, imports, loop targets) -> for a name
+    bound by an import, the import that binds it (``"import numpy as np"``), else ``""``.
+    A cell with a syntax error binds nothing."""
+    try:
+        tree = ast.parse(runnable_source(source))
+    except (SyntaxError, ValueError):
+        return {}
+    found: dict[str, str] = {}
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Import, ast.ImportFrom)):
+            for alias in node.names:
+                if alias.name == "*":
+                    continue
+                name = alias.asname or alias.name.split(".", 1)[0]
+                one = ast.ImportFrom(node.module, [alias], node.level) \
+                    if isinstance(node, ast.ImportFrom) else ast.Import([alias])
+                found.setdefault(name, ast.unparse(one))
+        elif isinstance(node, ast.Name) and isinstance(node.ctx, ast.Store):
+            found.setdefault(node.id, "")
+        elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            found.setdefault(node.name, "")
+    return found
 
 
 def runnable_source(source: str) -> str:
@@ -130,6 +170,69 @@ class Notebook:
                 found.pop(ex_id, None)
                 found[ex_id] = ExerciseCell(ex_id, index, cell_source(cell))
         return found
+
+    def setup_cells(self) -> list[tuple[int, str]]:
+        """The code cells tagged ``setup`` (not exercise cells), in notebook order: (cell
+        number counted from 1, source as plain Python)."""
+        return [(index + 1, runnable_source(cell_source(cell)))
+                for index, cell in enumerate(self.cells)
+                if cell.get("cell_type") == "code" and SETUP_TAG in cell_tags(cell)
+                and _exercise_id(cell) is None]
+
+    def other_names(self) -> dict[str, str]:
+        """Names bound in the code cells the grader does not run (neither setup nor exercise
+        cells) -> the import binding it, or ``""`` (see :func:`bound_names`)."""
+        found: dict[str, str] = {}
+        for cell in self.cells:
+            if cell.get("cell_type") != "code" or SETUP_TAG in cell_tags(cell) or \
+                    _exercise_id(cell) is not None:
+                continue
+            for name, how in bound_names(cell_source(cell)).items():
+                if how or name not in found:
+                    found[name] = how
+        return found
+
+    @property
+    def settings(self) -> dict:
+        """The notebook's ``dem_edu`` metadata (lesson id, ``hint_cost``...)."""
+        meta = self.data.get("metadata")
+        dem = meta.get("dem_edu") if isinstance(meta, dict) else None
+        return dem if isinstance(dem, dict) else {}
+
+    def hint_cost(self) -> float:
+        """Points deducted per hint shown (metadata ``dem_edu.hint_cost``; 0 if absent or not
+        a finite number >= 0)."""
+        cost = self.settings.get("hint_cost", 0)
+        if isinstance(cost, bool) or not isinstance(cost, (int, float)) or \
+                not (0 <= cost < float("inf")):
+            return 0.0
+        return float(cost)
+
+    def hints_shown(self) -> dict[str, set[int]]:
+        """Exercise id -> the numbers of the hints whose output (``Hint k of n for NN.name:``,
+        printed by :func:`dem_edu.grading.hint`) is left in the cell outputs."""
+        from dem_edu.grading.student import HINT_LINE
+
+        shown: dict[str, set[int]] = {}
+        for cell in self.cells:
+            outputs = cell.get("outputs") if cell.get("cell_type") == "code" else None
+            if not isinstance(outputs, list):
+                continue
+            for out in outputs:
+                if not isinstance(out, dict):
+                    continue
+                texts = [out.get("text")]
+                data = out.get("data")
+                if isinstance(data, dict):
+                    texts.append(data.get("text/plain"))
+                for text in texts:
+                    if isinstance(text, list):
+                        text = "".join(t for t in text if isinstance(t, str))
+                    if not isinstance(text, str):
+                        continue
+                    for m in HINT_LINE.finditer(text):
+                        shown.setdefault(m.group(3), set()).add(int(m.group(1)))
+        return shown
 
     def find_exercise(self, exercise_id: str) -> ExerciseCell | None:
         """The cell of ``exercise_id``: by its metadata id, else (a student lost the metadata,

@@ -19,8 +19,8 @@ from types import ModuleType
 
 from dem_edu.grading.checks import Exercise
 
-__all__ = ["GraderError", "LessonChecks", "NoChecks", "load_checks_file", "load_lesson",
-           "register_lesson", "unregister_lesson"]
+__all__ = ["GraderError", "LessonChecks", "NoChecks", "load_checks", "load_checks_file",
+           "load_lesson", "register_lesson", "unregister_lesson"]
 
 _LESSON = re.compile(r"^[0-9]{2}$")
 _REGISTERED: dict[str, LessonChecks] = {}
@@ -110,6 +110,30 @@ def load_checks_file(path: str | os.PathLike) -> LessonChecks:
         raise GraderError(f"{path}: the check module failed to load "
                           f"({type(exc).__name__}: {exc})") from exc
     return _from_module(module, str(path))
+
+
+def load_checks(path: str | os.PathLike) -> list[LessonChecks]:
+    """The checks in ``path``: one ``.py`` file, or a folder whose ``*.py`` files (not those
+    starting with ``_``) are each a check module of one lesson. Each replaces the shipped
+    checks of its lesson when registered (to add to them, a module imports the shipped
+    ``EXERCISES`` and extends them). ``ValueError`` for a missing path, an empty folder or two
+    files of one lesson; :class:`GraderError` for a broken module."""
+    path = Path(path)
+    if path.is_file():
+        return [load_checks_file(path)]
+    if not path.is_dir():
+        raise ValueError(f"--checks = {str(path)!r}: no such file or folder")
+    files = sorted(p for p in path.glob("*.py") if p.is_file() and not p.name.startswith("_"))
+    if not files:
+        raise ValueError(f"--checks = {str(path)!r} is a folder without any .py check module")
+    found: dict[str, LessonChecks] = {}
+    for file in files:
+        checks = load_checks_file(file)
+        if checks.lesson in found:
+            raise ValueError(f"--checks = {str(path)!r}: {found[checks.lesson].source} and "
+                             f"{file} both hold checks of lesson {checks.lesson}; keep one")
+        found[checks.lesson] = checks
+    return list(found.values())
 
 
 def load_lesson(lesson: str) -> LessonChecks:

@@ -1,9 +1,14 @@
-"""Grading reports: a table for a person, JSON and CSV for a machine.
+"""Grading reports: a table for a person, JSON and CSV for a machine, a gradebook, feedback.
 
 JSON of one submission: ``{"submission", "lesson", "score", "max_score", "checks": [{"id",
-"points", "max_points", "passed", "message"}]}``. CSV of a class: columns exactly
-``submission,lesson,check,points,max_points,message``, one row per submission and check,
-written atomically (a temporary file renamed into place).
+"points", "max_points", "passed", "message"}]}``. CSV of a class (the long report): columns
+exactly ``submission,lesson,check,points,max_points,message``, one row per submission and check
+(a hint deduction is a row ``NN.name/hints`` with negative points and ``max_points`` 0). The
+gradebook (wide): a column ``submission`` (the file stem; the path without ``.ipynb`` where two
+stems coincide), one column per exercise id with its points, and ``total``; its totals are the
+sums of the long report. Feedback: one Markdown file per submission, named after the same key.
+Every file is written atomically (a temporary file renamed into place); a text cell that a
+spreadsheet would read as a formula (``=``, ``+``, ``-``, ``@``) is prefixed with ``'``.
 """
 
 from __future__ import annotations
@@ -18,8 +23,9 @@ from pathlib import Path
 
 from dem_edu.grading.checks import CheckResult
 
-__all__ = ["CSV_COLUMNS", "SubmissionResult", "format_summary", "format_table", "to_json",
-           "write_csv"]
+__all__ = ["CSV_COLUMNS", "SubmissionResult", "feedback_markdown", "format_summary",
+           "format_table", "gradebook_text", "submission_keys", "to_json", "write_csv",
+           "write_feedback", "write_gradebook"]
 
 CSV_COLUMNS = ["submission", "lesson", "check", "points", "max_points", "message"]
 
@@ -60,10 +66,24 @@ def _fmt(x: float) -> str:
     return f"{x:g}"
 
 
+def _is_hints(c: CheckResult) -> bool:
+    return c.id.endswith("/hints") and c.max_points == 0
+
+
+def _status(c: CheckResult) -> str:
+    return "hints" if _is_hints(c) else ("pass" if c.passed else "FAIL")
+
+
+def _safe(text: str) -> str:
+    """A CSV text cell a spreadsheet will not run as a formula."""
+    text = str(text)
+    return "'" + text if text[:1] in ("=", "+", "-", "@", "\t", "\r") else text
+
+
 def format_table(result: SubmissionResult) -> str:
     """A per-check table and the total, for ``dem-edu check``."""
-    rows = [(c.id, f"{_fmt(c.points)}/{_fmt(c.max_points)}", "pass" if c.passed else "FAIL",
-             c.message) for c in result.checks]
+    rows = [(c.id, f"{_fmt(c.points)}/{_fmt(c.max_points)}", _status(c), c.message)
+            for c in result.checks]
     w_id = max([len("check"), *(len(r[0]) for r in rows)])
     w_pt = max([len("points"), *(len(r[1]) for r in rows)])
     lines = [f"submission: {result.submission}   lesson: {result.lesson or '?'}", "",
@@ -80,7 +100,7 @@ def format_summary(results: Sequence[SubmissionResult]) -> str:
     w = max([len("submission"), *(len(r.submission) for r in results)])
     lines = [f"{'submission'.ljust(w)}  lesson  score", f"{'-' * w}  ------  -----"]
     for r in results:
-        failed = sum(not c.passed for c in r.checks)
+        failed = sum(not c.passed and not _is_hints(c) for c in r.checks)
         note = f"   ({failed} check{'s' if failed != 1 else ''} failed)" if failed else ""
         lines.append(f"{r.submission.ljust(w)}  {(r.lesson or '?').ljust(6)}  "
                      f"{_fmt(r.score)}/{_fmt(r.max_score)}{note}")
@@ -101,20 +121,131 @@ def csv_text(results: Sequence[SubmissionResult]) -> str:
     writer.writerow(CSV_COLUMNS)
     for r in results:
         for c in r.checks:
-            writer.writerow([r.submission, r.lesson, c.id, _fmt(c.points), _fmt(c.max_points),
-                             c.message])
+            writer.writerow([_safe(r.submission), r.lesson, _safe(c.id), _fmt(c.points),
+                             _fmt(c.max_points), _safe(c.message)])
     return buffer.getvalue()
 
 
-def write_csv(path: str | os.PathLike, results: Sequence[SubmissionResult]) -> Path:
-    """Write the CSV report to ``path`` atomically; return the path."""
+def _atomic_write(path: str | os.PathLike, text: str) -> Path:
     path = Path(path)
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     try:
         with open(tmp, "w", encoding="utf-8", newline="") as fh:
-            fh.write(csv_text(results))
+            fh.write(text)
         os.replace(tmp, path)
     finally:
         if tmp.exists():
             tmp.unlink()
     return path
+
+
+def write_csv(path: str | os.PathLike, results: Sequence[SubmissionResult]) -> Path:
+    """Write the CSV report to ``path`` atomically; return the path."""
+    return _atomic_write(path, csv_text(results))
+
+
+def submission_keys(results: Sequence[SubmissionResult]) -> list[str]:
+    """One name per submission: its file stem, or (where stems coincide) its path relative to
+    the folder the submissions share, without ``.ipynb``, ``/``-separated.
+
+    >>> submission_keys([SubmissionResult("a/x.ipynb", "00", ()),
+    ...                  SubmissionResult("b/x.ipynb", "00", ()),
+    ...                  SubmissionResult("b/y.ipynb", "00", ())])
+    ['a/x', 'b/x', 'y']
+    """
+    paths = [Path(r.submission) for r in results]
+    stems = [p.stem for p in paths]
+    clash = {s for s in stems if stems.count(s) > 1}
+    if not clash:
+        return stems
+    absolute = [p.resolve() for p in paths]
+    common = Path(os.path.commonpath([str(a.parent) for a in absolute]))
+    keys = []
+    for path, full, stem in zip(paths, absolute, stems, strict=True):
+        if stem not in clash:
+            keys.append(stem)
+            continue
+        try:
+            rel = full.relative_to(common)
+        except ValueError:       # pragma: no cover - commonpath is a parent of each
+            rel = path
+        keys.append(rel.with_suffix("").as_posix())
+    return keys
+
+
+def _exercise(check_id: str) -> str | None:
+    return check_id.split("/", 1)[0] if "/" in check_id else None
+
+
+def gradebook_text(results: Sequence[SubmissionResult]) -> str:
+    """The gradebook as CSV text: ``submission``, one column per exercise id (in the order met:
+    the check modules' order), ``total``. An exercise a submission was not graded on (another
+    lesson's) is left empty; a submission that could not be graded at all has total 0."""
+    columns: list[str] = []
+    for r in results:
+        for c in r.checks:
+            ex = _exercise(c.id)
+            if ex is not None and ex not in columns:
+                columns.append(ex)
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(["submission", *columns, "total"])
+    for key, r in zip(submission_keys(results), results, strict=True):
+        points: dict[str, float] = {}
+        for c in r.checks:
+            ex = _exercise(c.id)
+            if ex is not None:
+                points[ex] = points.get(ex, 0.0) + c.points
+        writer.writerow([_safe(key), *(_fmt(points[e]) if e in points else "" for e in columns),
+                         _fmt(r.score)])
+    return buffer.getvalue()
+
+
+def write_gradebook(path: str | os.PathLike, results: Sequence[SubmissionResult]) -> Path:
+    """Write the gradebook (:func:`gradebook_text`) to ``path`` atomically."""
+    return _atomic_write(path, gradebook_text(results))
+
+
+_MD_SPECIAL = str.maketrans({c: "\\" + c for c in "\\`*_[]|#<>"})
+
+
+def _md(text: str) -> str:
+    """Student-controlled text as inert Markdown: one line, specials escaped."""
+    return " ".join(str(text).split()).translate(_MD_SPECIAL)
+
+
+def feedback_markdown(result: SubmissionResult, key: str | None = None) -> str:
+    """The feedback of one submission as Markdown: per exercise its points, per check PASS or
+    FAIL, points and message, the hints deducted, and the total."""
+    key = key or Path(result.submission).stem
+    lines = [f"# Feedback: {_md(key)}", "",
+             f"Lesson {result.lesson or '?'}: **{_fmt(result.score)}/{_fmt(result.max_score)}** "
+             f"points", ""]
+    groups: dict[str, list[CheckResult]] = {}
+    for c in result.checks:
+        groups.setdefault(_exercise(c.id) or c.id, []).append(c)
+    for ex, checks in groups.items():
+        got = sum(c.points for c in checks)
+        out_of = sum(c.max_points for c in checks)
+        lines += [f"## {_md(ex)}: {_fmt(got)}/{_fmt(out_of)} points", ""]
+        for c in checks:
+            name = c.id.split("/", 1)[1] if "/" in c.id else c.id
+            if _is_hints(c):
+                lines.append(f"- HINTS {_fmt(c.points)} points: {_md(c.message)}")
+                continue
+            mark = "PASS" if c.passed else "FAIL"
+            tail = f": {_md(c.message)}" if c.message else ""
+            lines.append(f"- {mark} {_md(name)} ({_fmt(c.points)}/{_fmt(c.max_points)}){tail}")
+        lines.append("")
+    lines.append(f"**Total: {_fmt(result.score)}/{_fmt(result.max_score)} points**")
+    return "\n".join(lines) + "\n"
+
+
+def write_feedback(folder: str | os.PathLike, results: Sequence[SubmissionResult]
+                   ) -> list[Path]:
+    """One Markdown file per submission in ``folder`` (created if needed), named after its
+    :func:`submission_keys` key (``/`` becomes ``__``) with ``.md``; each written atomically."""
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    return [_atomic_write(folder / (key.replace("/", "__") + ".md"), feedback_markdown(r, key))
+            for key, r in zip(submission_keys(results), results, strict=True)]

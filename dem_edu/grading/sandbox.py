@@ -48,7 +48,9 @@ class RunOutcome:
     ``values``: call name -> decoded return value; ``errors``: call name -> why it gave none;
     ``cell_error``: why the cell itself failed (then every call is in ``errors``);
     ``grader_error``: a failure of the grader (the child could not start), not of the student;
-    ``stdout``/``stderr``: the first bytes the student code printed; ``seconds``: wall time.
+    ``stdout``/``stderr``: the first bytes the student code printed; ``seconds``: wall time;
+    ``lines``: call name -> lines of student code run (traced calls; None if the tracing was
+    switched off); ``changed``: call name -> the arguments it modified (watched calls).
     """
 
     values: dict[str, Any]
@@ -59,6 +61,8 @@ class RunOutcome:
     stderr: str = ""
     seconds: float = 0.0
     restarts: int = field(default=0)
+    lines: dict[str, int | None] = field(default_factory=dict)
+    changed: dict[str, list[str]] = field(default_factory=dict)
 
 
 class _CappedReader(threading.Thread):
@@ -107,6 +111,8 @@ def _kill(proc: subprocess.Popen) -> None:
 class _Attempt:
     values: dict[str, Any] = field(default_factory=dict)
     errors: dict[str, str] = field(default_factory=dict)
+    lines: dict[str, int | None] = field(default_factory=dict)
+    changed: dict[str, list[str]] = field(default_factory=dict)
     cell_error: str | None = None
     grader_error: str | None = None
     finished: bool = False          # "done" seen, or the cell failed
@@ -116,12 +122,17 @@ class _Attempt:
 
 
 def _attempt(exercise_id: str, source: str, function: str, hidden: Sequence[str],
-             calls: list[tuple[str, Any, Any]], timeout: float, boot_timeout: float) -> _Attempt:
+             calls: list[tuple[str, Any, Any]], timeout: float, boot_timeout: float,
+             setup: Sequence[tuple[int, str]] = (), traced: Sequence[str] = (),
+             watched: Sequence[str] = ()) -> _Attempt:
     out = _Attempt()
     tmp = tempfile.mkdtemp(prefix="dem_edu_grading_")
     job = Path(tmp) / "job.json"
     job.write_text(json.dumps({"exercise": exercise_id, "source": source, "function": function,
-                               "hidden": list(hidden), "calls": calls}, allow_nan=True),
+                               "hidden": list(hidden), "calls": calls,
+                               "setup": [[int(n), str(src)] for n, src in setup],
+                               "traced": list(traced), "watched": list(watched)},
+                              allow_nan=True),
                    encoding="utf-8")
     path = [p for p in [_ROOT, *sys.path] if p and os.path.isdir(p)]
     read_fd, write_fd = os.pipe()
@@ -205,7 +216,9 @@ def _attempt(exercise_id: str, source: str, function: str, hidden: Sequence[str]
                 step = time.monotonic() + timeout
                 if kind == "boot" and phase == "boot":
                     phase, deadline = "cell", step
-                    hard_deadline = step + timeout * len(calls)
+                    hard_deadline = step + timeout * (len(calls) + len(setup))
+                elif kind == "setup" and phase == "cell":
+                    deadline = step
                 elif kind == "cell_error" and phase == "cell":
                     out.cell_error = str(event.get("message", "the cell failed"))[:1000]
                     out.finished = True
@@ -220,6 +233,14 @@ def _attempt(exercise_id: str, source: str, function: str, hidden: Sequence[str]
                     if kind == "error":
                         out.errors[name] = str(event.get("message", "the call failed"))[:1000]
                     else:
+                        count = event.get("lines")
+                        if name in traced:
+                            out.lines[name] = count if type(count) is int and count >= 0 \
+                                else None
+                        changed = event.get("changed")
+                        if name in watched:
+                            out.changed[name] = [str(c)[:100] for c in changed][:50] \
+                                if isinstance(changed, list) else ["(unknown)"]
                         try:
                             out.values[name] = decode(event.get("value"))
                         except CodecError as exc:
@@ -245,22 +266,31 @@ def _attempt(exercise_id: str, source: str, function: str, hidden: Sequence[str]
 
 def run_calls(exercise_id: str, source: str, function: str, calls: Mapping[str, Call],
               hidden: Sequence[str] = (), timeout: float = 10.0,
-              boot_timeout: float = BOOT_TIMEOUT) -> RunOutcome:
+              boot_timeout: float = BOOT_TIMEOUT, *, setup: Sequence[tuple[int, str]] = (),
+              traced: Sequence[str] = (), watched: Sequence[str] = ()) -> RunOutcome:
     """Run the cell ``source`` in a child, call ``function`` with each of ``calls`` (name ->
     :class:`~dem_edu.grading.checks.Call`) under a ``timeout`` [s] per call (also the limit for
-    running the cell), with the dotted names ``hidden`` unavailable. Never raises for anything
-    the student code does."""
+    running the cell and each setup cell), with the dotted names ``hidden`` unavailable.
+    ``setup``: (cell number, source) of the cells tagged setup, run first in the same
+    namespace; ``traced``: calls whose lines of student code are counted; ``watched``: calls
+    whose inputs are compared before and after. Never raises for anything the student code
+    does."""
     start = time.monotonic()
     encoded = [(name, encode(c.args), encode(c.kwargs)) for name, c in calls.items()]
     values: dict[str, Any] = {}
     errors: dict[str, str] = {}
+    lines: dict[str, int | None] = {}
+    changed: dict[str, list[str]] = {}
     stdout, stderr, restarts = [], [], 0
     cell_error = grader_error = None
     pending = encoded
     while pending:
-        att = _attempt(exercise_id, source, function, hidden, pending, timeout, boot_timeout)
+        att = _attempt(exercise_id, source, function, hidden, pending, timeout, boot_timeout,
+                       setup, traced, watched)
         values.update(att.values)
         errors.update(att.errors)
+        lines.update(att.lines)
+        changed.update(att.changed)
         stdout.append(att.stdout)
         stderr.append(att.stderr)
         if att.cell_error or att.grader_error:
@@ -283,4 +313,4 @@ def run_calls(exercise_id: str, source: str, function: str, calls: Mapping[str, 
         pending, restarts = left, restarts + 1
     return RunOutcome(values, errors, cell_error, grader_error,
                       "".join(stdout)[: 2 * OUTPUT_CAP], "".join(stderr)[: 2 * OUTPUT_CAP],
-                      time.monotonic() - start, restarts)
+                      time.monotonic() - start, restarts, lines, changed)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from dem_edu.grading import Call, Check, Exercise, as_array, observed_order
+from dem_edu.grading import Call, Check, Exercise, as_array, assert_close, observed_order
 
 # -- 00.forward_difference ----------------------------------------------------------------------
 
@@ -40,6 +40,8 @@ FORWARD = Exercise(
     calls={"linear": Call(3.0 * X + 1.0, 0.1),
            **{f"exp_{i}": Call(np.exp(np.arange(5) * h), h) for i, h in enumerate(H)}},
     hidden=["numpy.diff"],
+    hints=("the difference has one value fewer than the samples: slice the array",
+           "u[1:] - u[:-1] pairs each sample with the next one"),
     checks=[
         Check("exact_for_linear", 2, _linear_exact,
               "a difference quotient of a straight line is its slope"),
@@ -55,10 +57,9 @@ DT = (0.1, 0.05, 0.025)
 
 def _recursion(r):
     y0, k, dt, n = r.calls["basic"].args
-    y = as_array(r["basic"], shape=(n + 1,))
     expected = y0 * (1.0 - k * dt) ** np.arange(n + 1)   # y_j = y0 (1 - k dt)^j, solved
-    worst = float(np.max(np.abs(y - expected)))
-    assert worst < 1e-12, f"y deviates from y0 (1 - k dt)^j by {worst:.3g}"
+    assert_close(r["basic"], expected, rtol=1e-12, atol=1e-12,
+                 input_desc=f"y0 = {y0:g}, k = {k:g}, dt = {dt:g}")
 
 
 def _converges(r):
@@ -71,6 +72,7 @@ EULER = Exercise(
     "00.euler_decay",
     calls={"basic": Call(1.5, 2.0, 0.1, 10),
            **{f"dt_{i}": Call(1.0, 2.0, dt, round(1.0 / dt)) for i, dt in enumerate(DT)}},
+    hints=("start from y[0] = y0 and take n steps",),
     checks=[
         Check("euler_recursion", 2, _recursion,
               "forward Euler is y[j+1] = y[j] - dt k y[j], starting at y0"),

@@ -1,5 +1,6 @@
 EXERCISE = "00.forward_difference"
 FAILS = ["exact_for_linear"]
+CAUSE = r"off the slope 3"
 
 import numpy as np  # noqa: E402
 

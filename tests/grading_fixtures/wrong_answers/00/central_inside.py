@@ -1,5 +1,6 @@
 EXERCISE = "00.forward_difference"
 FAILS = ["first_order"]
+CAUSE = {"first_order": r"observed order 2\.\d+, expected 1"}
 
 import numpy as np  # noqa: E402
 

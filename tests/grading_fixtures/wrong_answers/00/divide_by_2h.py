@@ -1,5 +1,6 @@
 EXERCISE = "00.forward_difference"
 FAILS = ["exact_for_linear", "leading_term"]
+CAUSE = {"leading_term": r"expected \+1/2"}
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "00.euler_decay"
 FAILS = ["euler_recursion", "first_order"]
+CAUSE = {"euler_recursion": r"index 1: got 1\.8, expected 1\.2"}
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "00.euler_decay"
 FAILS = ["euler_recursion"]
+CAUSE = r"at y0 = 1\.5, k = 2, dt = 0\.1, index 10: got 0\.20132\d, expected 0\.16106\d"
 
 import numpy as np  # noqa: E402
 

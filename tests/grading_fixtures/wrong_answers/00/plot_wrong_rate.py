@@ -1,5 +1,6 @@
 EXERCISE = "00.plot_decay"
 FAILS = ["exact_line"]
+CAUSE = r"off exp\(-k t\)"
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
