@@ -42,7 +42,8 @@ from dem_edu.contact.parameters import (
 )
 from dem_edu.integrate import EVALS_PER_STEP, METHODS, STABILITY_LIMITS, damped_stability_limit
 
-__all__ = ["RestitutionAccuracy", "restitution_accuracy", "HertzComparison", "hertz_comparison"]
+__all__ = ["RestitutionAccuracy", "restitution_accuracy", "HertzComparison", "hertz_comparison",
+           "OverlapAccuracy", "max_overlap_accuracy"]
 
 
 @dataclass(frozen=True)
@@ -79,7 +80,8 @@ class RestitutionAccuracy:
 def restitution_accuracy(e: float = 0.5, steps_per_contact=(5, 10, 20, 50, 100, 200, 500),
                          methods: tuple[str, ...] = METHODS, *, t_c: float = 1e-4,
                          radius: float = 1e-3, density: float = 2500.0,
-                         clip: str = "none", phases: int = 4) -> RestitutionAccuracy:
+                         clip: str = "none", phases: int = 4,
+                         progress: bool = False) -> RestitutionAccuracy:
     r"""e and t_c measured by :func:`collide` (sphere on a wall, linear law from e and t_c)
     against :math:`e = e^{-\eta t_c}`, :math:`t_c = \pi/\omega` (clip "none") or the
     clipped closed form (:func:`~dem_edu.contact.parameters.linear_collision`).
@@ -88,7 +90,8 @@ def restitution_accuracy(e: float = 0.5, steps_per_contact=(5, 10, 20, 50, 100, 
     contact's start and end at different points of a step: run q uses
     Δt = t_c/(N + ψ_q) and an initial gap φ_q v Δt, with ψ_q = (q + 1/2)/phases and
     φ_q = (q + 0.3)/phases. Runs beyond Δt_crit use ``allow_unstable=True`` and are flagged
-    in ``refused``. Returns :class:`RestitutionAccuracy`.
+    in ``refused``. ``progress`` shows a bar over the (method, N) points (``tqdm.auto``).
+    Returns :class:`RestitutionAccuracy`.
     """
     pair = pair_properties(radius, density, target="wall")
     params = linear_from_restitution(e, t_c, pair.m_star, clip)
@@ -98,8 +101,14 @@ def restitution_accuracy(e: float = 0.5, steps_per_contact=(5, 10, 20, 50, 100, 
     ns = np.asarray(steps_per_contact, dtype=float)
     shape = (len(methods), ns.size)
     e_err, t_err, e_bias, t_bias, cost, ratio = (np.empty(shape) for _ in range(6))
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+        bar = tqdm(total=len(methods) * ns.size, desc="restitution_accuracy", unit="point")
     for p, method in enumerate(methods):
         for r, n in enumerate(ns):
+            if bar is not None:
+                bar.update(1)
             de, dtc = [], []
             for q in range(phases):
                 dt = exact.t_c / (n + (q + 0.5) / phases)
@@ -115,6 +124,8 @@ def restitution_accuracy(e: float = 0.5, steps_per_contact=(5, 10, 20, 50, 100, 
             limit = damped_stability_limit(method, zeta)      # the dashpot's own limit
             ratio[p, r] = exact.omega0 * exact.t_c / n / limit if (
                 STABILITY_LIMITS[method] > 0.0) else math.inf
+    if bar is not None:
+        bar.close()
     return RestitutionAccuracy(e=e, e_exact=exact.e, t_c_exact=exact.t_c, clip=clip,
                                steps_per_contact=ns, methods=tuple(methods), e_error=e_err,
                                t_c_error=t_err, e_bias=e_bias, t_c_bias=t_bias, cost=cost,
@@ -173,3 +184,60 @@ def hertz_comparison(speeds=(0.1, 0.3, 1.0, 3.0), *, radius: float = 1e-3,
         f_n=tuple(r.f_n for r, _ in rows))
 
 
+
+
+@dataclass(frozen=True)
+class OverlapAccuracy:
+    """Largest overlap of a linear spring-dashpot collision measured against the closed form.
+
+    ``steps_per_contact`` (R,) t_c/Δt; ``dt`` (R,) [s]; ``max_overlap`` (R,) measured max δ
+    over the frames [m]; ``delta_max`` the closed form [m]; ``error`` (R,) measured/closed
+    form - 1 [-]; ``predicted`` (R,) the first-order estimate ηΔt [-] (module function);
+    ``eta`` = γ/(2m*) [1/s]; ``e`` [-]; ``method``; ``v0`` relative approach speed [m/s].
+    """
+
+    steps_per_contact: np.ndarray
+    dt: np.ndarray
+    max_overlap: np.ndarray
+    delta_max: float
+    error: np.ndarray
+    predicted: np.ndarray
+    eta: float
+    e: float
+    method: str
+    v0: float
+
+
+def max_overlap_accuracy(e: float = 0.5, steps_per_contact=(25, 50, 100, 200), *,
+                         t_c: float = 1e-4, radius: float = 1e-3, density: float = 2500.0,
+                         speed: float = 0.5, target: str = "sphere",
+                         method: str = "velocity_verlet") -> OverlapAccuracy:
+    r"""δ_max measured by :func:`collide` at Δt = t_c/N against
+    :math:`\delta_{max} = (v_0/\omega)e^{-\eta t_p}\sin\omega t_p`, :math:`\tan\omega t_p =
+    \omega/\eta` (:func:`~dem_edu.contact.parameters.linear_collision`), unclipped linear law
+    from ``e`` [-] and ``t_c`` [s].
+
+    Why the measured δ_max is high, to first order in Δt: at the first contact the overlap is
+    δ = 0 with δ̇ = v_0, where the exact force jumps from 0 to the dashpot's γv_0. The step
+    starts from the state δ = 0, which is not in contact (force 0), so velocity Verlet's
+    trapezoidal velocity update :math:`v_1 = v_0 + \tfrac12(a_0 + a_1)\Delta t` misses
+    :math:`\tfrac12\gamma v_0\Delta t/m^* = \eta\Delta t\,v_0` of the braking: the
+    collision runs as if it started at :math:`v_0(1 + \eta\Delta t)`, and δ_max, proportional
+    to v_0, is high by ``predicted`` = ηΔt. The error halves with Δt; with γ = 0 (e = 1) there
+    is no jump and it is second order. ``speed`` [m/s] each sphere's (``target="sphere"``,
+    v_0 = 2 speed) or the sphere's (``"wall"``, v_0 = speed). Returns :class:`OverlapAccuracy`.
+    """
+    pair = pair_properties(radius, density, target=target)
+    params = linear_from_restitution(e, t_c, pair.m_star)
+    exact = linear_collision(params.k, params.gamma, pair.m_star)
+    model = ContactModel(params.law)
+    v0 = 2.0 * speed if target == "sphere" else float(speed)
+    ns = np.asarray(steps_per_contact, dtype=float)
+    dts = exact.t_c / ns
+    measured = np.array([collide(model, target=target, radius=radius, density=density,
+                                 speed=speed, dt=float(dt), method=method).max_overlap
+                         for dt in dts])
+    dmax = exact.delta_max_per_speed * v0
+    return OverlapAccuracy(steps_per_contact=ns, dt=dts, max_overlap=measured, delta_max=dmax,
+                           error=measured / dmax - 1.0, predicted=exact.eta * dts,
+                           eta=exact.eta, e=float(e), method=method, v0=v0)

@@ -61,6 +61,7 @@ from dem_edu.contact.tangential import (
     RollingResistance,
     TangentialFriction,
     TorsionResistance,
+    _slide,
     spring_slider,
 )
 from dem_edu.errors import UnstableTimeStepError, require_int, require_positive, require_range
@@ -81,6 +82,8 @@ __all__ = [
     "torsion_spin_down",
     "StickSlip",
     "stick_slip",
+    "DashpotSign",
+    "dashpot_sign",
 ]
 
 _ORIGIN = np.zeros(3)
@@ -527,3 +530,100 @@ def stick_slip(v: float, load: float, k_t: float, mu_s: float, mu_d: float | Non
                      resticking_speed=(law.mu_s - law.mu_d) * load / (law.k * dt),
                      mean_friction=float(np.mean(half)) / load, v=v, load=load, k_t=law.k,
                      gamma_t=law.gamma, mu_s=law.mu_s, mu_d=law.mu_d, dt=dt)
+
+
+# --------------------------------------------------------------------------------------------
+# The sign of the tangential dashpot: the seed's "+γ_t v_t" against the package's "-γ_t v_t"
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class DashpotSign:
+    """A block held on a plane by one tangential spring-dashpot-slider, kicked along x.
+
+    ``t`` (n+1,) [s]; ``x``, ``v`` (n+1,) the block's displacement [m] and velocity [m/s];
+    ``f_t`` (n+1,) the tangential force on the block along x [N]; ``energy`` (n+1,)
+    mv²/2 + k_t|ξ|²/2 [J]; ``sliding`` (n+1,) bool, the slider slipped at that state;
+    ``sign`` ``"package"`` (f_0 = -k_tξ - γ_t v_t) or ``"seed"`` (f_0 = -k_tξ + γ_t v_t, as
+    printed); ``rate`` the theory's energy rate while it sticks, ∓γ_t/m [1/s]
+    (E ∝ exp(rate·t) at whole periods); ``rate_stepped`` = rate - k_tΔt/(2m), the same for
+    the stepped contact: velocity Verlet stretches the spring by the predicted velocity
+    v_n + a_nΔt, which leads the displacement by about Δt/2 and acts as an extra dashpot
+    k_tΔt/2 (first order in Δt); ``first_slip`` the time of the first slip [s] (nan:
+    none); ``mass`` [kg], ``k_t`` [N/m], ``gamma_t`` [N s/m], ``load`` [N], ``mu_s``,
+    ``mu_d`` [-], ``dt`` [s].
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    v: np.ndarray
+    f_t: np.ndarray
+    energy: np.ndarray
+    sliding: np.ndarray
+    sign: str
+    rate: float
+    rate_stepped: float
+    first_slip: float
+    mass: float
+    k_t: float
+    gamma_t: float
+    load: float
+    mu_s: float
+    mu_d: float
+    dt: float
+
+
+def dashpot_sign(sign: str = "package", *, mass: float = 1.0e-3, k_t: float = 2.0e3,
+                 gamma_t: float = 0.28, v0: float = 0.01, load: float = 0.1,
+                 mu_s: float = 0.5, mu_d: float | None = 0.4, dt: float = 1.5e-5,
+                 n_steps: int = 1200) -> DashpotSign:
+    r"""Kick a block of ``mass`` m [kg] held by a sticking tangential contact (spring ``k_t``
+    [N/m], dashpot ``gamma_t`` [N s/m], Coulomb slider ``mu_s`` >= ``mu_d`` at the fixed normal
+    ``load`` F [N]) with ``v0`` [m/s] along the plane and step it ``n_steps`` of ``dt`` [s]
+    with velocity Verlet (forces and the spring once per step, as the engine does).
+
+    ``sign="package"``: the slider of :func:`~dem_edu.contact.tangential.spring_slider`,
+    :math:`f_0 = -k_t\xi - \gamma_t v_t`. ``sign="seed"``: the seed's printed
+    :math:`f_0 = -k_t\xi + \gamma_t v_t`, the same slider with the dashpot acting on
+    :math:`-v_t`. While the contact sticks, :math:`m\ddot x = -k_t x \mp \gamma_t\dot x`, so
+    :math:`dE/dt = \mp\gamma_t\dot x^2` and, at whole periods of the damped oscillation,
+    :math:`E(t) = E(0)\,e^{\mp\gamma_t t/m}` (``rate``): the package's dashpot takes energy
+    out, the seed's feeds it in, until the spring force passes μ_s F and the contact slips;
+    sliding, the seed's friction points along f_0 ≈ +γ_t v_t, along the motion, and pushes the
+    block on. Returns :class:`DashpotSign` (arrays (n_steps+1,)). Loop over time steps only.
+    """
+    if sign not in ("package", "seed"):
+        raise ValueError(f"sign = {sign!r} is not allowed: it must be 'package' or 'seed'")
+    mass = require_positive("mass", mass)
+    dt = require_positive("dt", dt)
+    n_steps = require_int("n_steps", n_steps, minimum=1)
+    law = TangentialFriction(k=require_positive("k_t", k_t), gamma=gamma_t, mu_s=mu_s,
+                             mu_d=mu_d)
+    F = np.array([require_positive("load", load)])
+    n = _NORMAL.reshape(1, 3)
+    damp = -1.0 if sign == "seed" else 1.0
+    memory = {"xi": np.zeros((1, 3)), "started": False}
+    rec = {"f": [], "xi": [], "sliding": []}
+
+    def accel(x, v, t):
+        u = v.reshape(1, 3)
+        step = _slide(law, law.k, memory["xi"], u, F, dt if memory["started"] else 0.0, n,
+                      "tangent", u_damp=damp * u)
+        memory["xi"], memory["started"] = step.xi, True
+        rec["f"].append(float(step.f[0, 0]))
+        rec["xi"].append(float(np.linalg.norm(step.xi[0])))
+        rec["sliding"].append(bool(step.sliding[0]))
+        return step.f[0] / mass
+
+    traj = integrate(accel, np.zeros(3), np.array([require_positive("v0", v0), 0.0, 0.0]), dt,
+                     n_steps, _METHOD)
+    f_t, xi = np.array(rec["f"]), np.array(rec["xi"])
+    sliding = np.array(rec["sliding"])
+    vx = traj.v[:, 0]
+    slips = np.flatnonzero(sliding)
+    return DashpotSign(t=traj.t, x=traj.x[:, 0], v=vx, f_t=f_t,
+                       energy=0.5 * mass * vx**2 + 0.5 * law.k * xi**2, sliding=sliding,
+                       sign=sign, rate=-damp * float(law.gamma) / mass,
+                       rate_stepped=-(damp * float(law.gamma) + 0.5 * float(law.k) * dt) / mass,
+                       first_slip=float(traj.t[slips[0]]) if slips.size else math.nan,
+                       mass=mass, k_t=float(law.k), gamma_t=float(law.gamma), load=float(load),
+                       mu_s=float(law.mu_s), mu_d=float(law.mu_d), dt=dt)

@@ -112,6 +112,7 @@ __all__ = [
     "hertz_force",
     "luding_force",
     "luding_branches",
+    "luding_force_bounds",
     "ForceTrace",
     "trace_force",
     "overlap_path",
@@ -582,6 +583,26 @@ def luding_branches(delta_max, law: LudingNormal, *, R_star) -> LudingBranches:
     return LudingBranches(delta_max=delta_max, delta_star=law.delta_star(R_star), k2=k2,
                           delta0=delta0, delta_min=delta_min, f_min=-law.kc * delta_min,
                           f_max=k2 * (delta_max - delta0))
+
+
+def luding_force_bounds(delta, law: LudingNormal, *, R_star) -> tuple[np.ndarray, np.ndarray]:
+    r"""The range of f^hys of Luding's law at overlap δ > 0, over every memory δ_max:
+    :math:`-k_c\delta \le f^{hys} \le \max\big(k_1\delta,\ k_p(\delta - \varphi_f 2R^*)\big)`.
+
+    Below the plastic flow limit δ* the upper bound is the loading line k1δ. The memory stops
+    at δ*, so beyond it loading follows the kp line through :math:`(\delta^*, k_1\delta^*)`,
+    whose zero is :math:`\delta_0(\delta^*) = (1 - k_1/k_p)\delta^* = \varphi_f 2R^*`: there
+    f = kp(δ - φ_f 2R*) > k1δ (e.g. (kp + k1)δ* at 2δ*). ``delta`` (M,) [m] > 0, ``R_star``
+    [m]. Returns ``(lower, upper)`` [N], each (M,); the dashpot γδ̇ comes on top.
+    """
+    d = np.asarray(delta, dtype=float)
+    d_star = law.delta_star(R_star)
+    k2_star = law.k2(d_star, R_star)
+    with np.errstate(invalid="ignore"):
+        fluid = np.where(np.isfinite(d_star),
+                         k2_star * (d - (1.0 - law.k1 / k2_star) * np.where(
+                             np.isfinite(d_star), d_star, 0.0)), -np.inf)
+    return -law.kc * d, np.maximum(law.k1 * d, fluid)
 
 
 # --------------------------------------------------------------------------------------------

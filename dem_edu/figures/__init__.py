@@ -5,6 +5,12 @@ Each topic module in this package (``fd``, ``pendulum``, ``heat``, ``integrators
 ``Figure`` (saved as PNG) or a ``str`` (saved as text, e.g. a CSV table). ``fast=True`` asks for
 a cheap version of the same figure, used by the tests; the main job uses ``fast=False``.
 Lessons call the same functions the products wrap, so a figure is drawn in one place only.
+
+A topic module may also define ``ANIMATIONS``, products whose ``make(fast)`` returns a
+``matplotlib.animation.FuncAnimation``, saved as a GIF through Pillow
+(:func:`dem_edu.figures.animations.save_gif`). They are slow and large, so they are not part of
+the default run: :func:`generate` writes them only when named in ``only``
+(``dem-edu figures --only pendulum_blowup.gif``); their key frames are ordinary PNG products.
 """
 
 from __future__ import annotations
@@ -15,7 +21,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["Product", "all_products", "generate"]
+__all__ = ["Product", "all_animations", "all_products", "generate"]
 
 
 @dataclass(frozen=True)
@@ -28,12 +34,22 @@ class Product:
     description: str
 
 
-def all_products() -> list[Product]:
-    """All products of all topic modules, in module then declaration order."""
+def _collect(attribute: str) -> list[Product]:
     products: list[Product] = []
     for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
         module = importlib.import_module(f"{__name__}.{info.name}")
-        products.extend(getattr(module, "PRODUCTS", []))
+        products.extend(getattr(module, attribute, []))
+    return products
+
+
+def all_animations() -> list[Product]:
+    """The GIF products (``ANIMATIONS``) of all topic modules: written only when named."""
+    return _collect("ANIMATIONS")
+
+
+def all_products() -> list[Product]:
+    """All products of all topic modules, in module then declaration order."""
+    products = _collect("PRODUCTS")
     names = [p.name for p in products]
     duplicates = {n for n in names if names.count(n) > 1}
     if duplicates:
@@ -47,6 +63,7 @@ def generate(out: str | Path = "figures", *, fast: bool = False,
 
     Each file is written atomically, so an interrupted run leaves only complete files.
     """
+    from matplotlib.animation import FuncAnimation
     from matplotlib.figure import Figure
 
     from dem_edu.plotting import save_figure, save_text
@@ -54,6 +71,7 @@ def generate(out: str | Path = "figures", *, fast: bool = False,
     out = Path(out)
     products = all_products()
     if only:
+        products = products + all_animations()
         known = {p.name for p in products}
         unknown = [n for n in only if n not in known]
         if unknown:
@@ -63,11 +81,15 @@ def generate(out: str | Path = "figures", *, fast: bool = False,
     for product in products:
         result = product.make(fast)
         path = out / product.name
-        if isinstance(result, Figure):
+        if isinstance(result, FuncAnimation):
+            from dem_edu.figures.animations import save_gif
+
+            save_gif(result, path)
+        elif isinstance(result, Figure):
             save_figure(result, path)
         elif isinstance(result, str):
             save_text(result, path)
         else:
             raise TypeError(f"product {product.name} made a {type(result).__name__}, "
-                            "expected a Figure or a str")
+                            "expected a Figure, a str or a FuncAnimation")
         yield product, path
