@@ -86,6 +86,10 @@ def _leading_error(r):
 
 FORWARD = Exercise(
     "01.forward_difference",
+    hints=("The forward difference at x_i looks one step ahead: it uses u_i and u_{i+1} only, "
+           "and there is no value for the last sample.",
+           "Slices give all differences at once: u[1:] are the right neighbours of u[:-1].",
+           "Subtract the two slices and divide by the step h (not 2h)."),
     calls={**{name: Call(a * _grid(x0, h, n) ** 2 + b * _grid(x0, h, n) + c, h)
               for name, (a, b, c, x0, h, n) in QUADRATICS.items()},
            "random": Call(U_RANDOM, 0.125),
@@ -96,7 +100,7 @@ FORWARD = Exercise(
             "dem_edu.fd.apply_stencil", "dem_edu.fd.stencils.apply_stencil"],
     checks=[
         Check("exact_for_quadratic", 2, _quadratic_exact,
-              "n samples give n - 1 differences (u[i+1] - u[i]) / h"),
+              "n samples give n - 1 forward differences, one per sample but the last"),
         Check("telescopes", 1, _telescopes,
               "summing h times the forward differences must rebuild the samples"),
         Check("first_order", 2, _first_order, "a forward difference is first-order accurate"),
@@ -130,8 +134,10 @@ def _cubic_exact(r):
                 hint = ": divide by h**2, not h"
             elif np.allclose(-d, expected, rtol=1e-6):
                 hint = ": the sign is reversed (u[i+1] - 2 u[i] + u[i-1])"
-            return (f"on a cubic (h = {h}, n = {n}) the values are off u''(x_i) = 6 c3 x_i + "
-                    f"2 c2 by up to {worst:.3g}{hint}")
+            i = int(np.argmax(np.abs(d - expected)))
+            return (f"on the cubic u = {c3:g} x^3 {c2:+g} x^2 {_c1:+g} x {_c0:+g} (h = {h}, n = "
+                    f"{n}) the second difference is exact; at index {i} (x = {x[i]:.4g}) got "
+                    f"{d[i]:.6g}, expected u'' = {expected[i]:.6g}{hint}")
 
 
 def _quartic_error(r):
@@ -166,6 +172,11 @@ def _difference_of_differences(r):
 
 SECOND = Exercise(
     "01.central_second_difference",
+    hints=("u'' is the rate of change of u': take the forward first difference minus the "
+           "backward one at the same point, then divide by h once more.",
+           "Written out, the three samples u[i-1], u[i], u[i+1] get weights 1, -2, 1; what "
+           "power of h is left in the denominator?",
+           "With slices: (u[2:] - 2*u[1:-1] + u[:-2]) divided by h squared."),
     calls={**{name: Call(c3 * _grid(x0, h, n) ** 3 + c2 * _grid(x0, h, n) ** 2
                          + c1 * _grid(x0, h, n) + c0, h)
               for name, (c3, c2, c1, c0, x0, h, n) in CUBICS.items()},
@@ -179,7 +190,7 @@ SECOND = Exercise(
             "dem_edu.heat.central_second_difference"],
     checks=[
         Check("exact_for_cubic", 2, _cubic_exact,
-              "n samples give n - 2 values (u[i+1] - 2 u[i] + u[i-1]) / h**2 at the interior"),
+              "n samples give n - 2 second differences, one per interior point"),
         Check("leading_error", 1, _quartic_error,
               "the truncation error of the second difference is (h^2/12) u''''"),
         Check("second_order", 2, _second_order,
@@ -244,6 +255,9 @@ def _least_squares(r):
 
 ORDER = Exercise(
     "01.observed_order",
+    hints=("If e = C h^p, then log|e| = log C + p log h: a straight line in (log h, log|e|).",
+           "Fit that line to all the points, not only the two ends; take |error| first.",
+           "np.polyfit(np.log(h), np.log(np.abs(error)), 1)[0] is the slope p."),
     calls={name: Call(H_ORDER[name], ERRORS[name]) for name in H_ORDER},
     hidden=["dem_edu.fd.truncation.observed_order", "dem_edu.fd.convergence.observed_order"],
     checks=[
@@ -292,9 +306,19 @@ def _limits(r):
         at0, atpi = np.isclose(theta, 0.0), np.isclose(np.abs(theta), np.pi)
         assert np.allclose(G[at0], 1.0, atol=1e-12), (
             f"at theta = 0 (a uniform field) the factor must be 1; got {G[at0][0]:.6g}")
-        assert np.allclose(G[atpi], 1 - 4 * alpha, atol=1e-12), (
+        got = G[atpi][0]
+        if abs(got - (1 - 4 * alpha)) <= 1e-12:
+            continue
+        hint = ""
+        if abs(got - (1 - 2 * alpha)) <= 1e-12:
+            hint = " (that is 1 - 2 alpha: a factor 2 is missing)"
+        elif abs(got - abs(1 - 4 * alpha)) <= 1e-12:
+            hint = " (that is |G|: G itself is negative there, keep its sign)"
+        elif abs(got - 1.0) <= 1e-12:
+            hint = " (unchanged by the step: the zig-zag's neighbours must enter with alpha)"
+        raise AssertionError(
             f"at theta = pi the factor must be 1 - 4 alpha = {1 - 4 * alpha:.6g} for "
-            f"alpha = {alpha}; got {G[atpi][0]:.6g}")
+            f"alpha = {alpha}; got {got:.6g}{hint}")
 
 
 def _one_ftcs_step(r):
@@ -319,6 +343,12 @@ def _alpha_zero(r):
 
 AMPLIFICATION = Exercise(
     "01.amplification_factor",
+    hints=("Put T_k = G e^{i k theta} at the new level and T_k = e^{i k theta} at the old one "
+           "into the update; every term shares the factor e^{i k theta}.",
+           "After dividing by e^{i k theta}, the neighbours leave alpha (e^{i theta} + "
+           "e^{-i theta}) = 2 alpha cos theta.",
+           "G = 1 - 2 alpha (1 - cos theta); the half-angle identity 1 - cos theta = "
+           "2 sin^2(theta/2) gives an equivalent form."),
     calls={"half_turn": Call(0.3, np.linspace(0.0, np.pi, 13)),
            "unstable": Call(0.8, np.linspace(-np.pi, np.pi, 9)),
            "modes": Call(0.37, 2 * np.pi * M_MODES / N_MODES),
@@ -327,9 +357,9 @@ AMPLIFICATION = Exercise(
     hidden=["dem_edu.fd.stability.amplification_factor", "dem_edu.fd.stability._G_numeric"],
     checks=[
         Check("limits", 2, _limits,
-              "G = 1 - 4 alpha sin^2(theta/2): 1 at theta = 0, 1 - 4 alpha at theta = pi"),
+              "try by hand: a uniform field (theta = 0) and the zig-zag (theta = pi)"),
         Check("one_ftcs_step", 3, _one_ftcs_step,
-              "substitute T_k = G^n exp(i k theta) into the FTCS update and solve for G"),
+              "substitute the mode into the FTCS update and divide by it"),
         Check("alpha_zero", 1, _alpha_zero, "G must reduce to 1 when alpha = 0"),
     ],
 )
@@ -405,6 +435,12 @@ def _slopes(r):
 
 PLOT = Exercise(
     "01.plot_convergence",
+    hints=("A power law is a straight line only on log-log axes, and a log axis cannot show a "
+           "negative error.",
+           "Create the figure with matplotlib.figure.Figure, add one subplot and draw two "
+           "lines with label='forward' and label='central'.",
+           "ax.loglog(h, np.abs(error_forward), label='forward'), the same for central, then "
+           "set_xlabel('step h') and set_ylabel('|error|')."),
     calls=PLOT_CALLS,
     hidden=["dem_edu.figures.fd.plot_convergence", "dem_edu.figures.fd.convergence_figure"],
     checks=[
@@ -417,4 +453,130 @@ PLOT = Exercise(
     ],
 )
 
-EXERCISES = [FORWARD, SECOND, ORDER, AMPLIFICATION, PLOT]
+
+# -- 01.predict_forward_step (prediction, asked before the round-off figure) ---------------------
+# E(h) = (h/2)|u''| + 2 eps |u| / h (two samples, each rounded by eps relative, over h) is
+# smallest at h* = 2 sqrt(eps |u| / |u''|); for u = sin at x = 1, |u| = |u''|: h* = 2 sqrt(eps).
+
+EPS = float(np.finfo(float).eps)
+H_FORWARD_STAR = 2.0 * np.sqrt(EPS)
+PREDICT_FACTOR = 10.0          # a prediction: the order of magnitude is what counts
+
+
+def _predicted_step(r):
+    h = as_float(r["predict"], what="predict_forward_step()")
+    lo, hi = H_FORWARD_STAR / PREDICT_FACTOR, H_FORWARD_STAR * PREDICT_FACTOR
+    if lo <= h <= hi:
+        return None
+    hint = ""
+    if 0 < h <= 10.0 * EPS:
+        hint = (" (about machine epsilon: that is the relative rounding of one sample, but the "
+                "difference then divides it by h)")
+    elif h < lo:
+        hint = (" (too small: as h shrinks the two samples agree in more digits and the "
+                "subtraction cancels them: round-off grows like eps/h)")
+    elif abs(np.log(h / EPS ** (1.0 / 3.0))) < np.log(3.0):
+        hint = (" (that is the central difference's eps^(1/3): a first-order error (h/2)|u''| "
+                "balances eps/h at a smaller step)")
+    elif h > hi:
+        hint = " (too large: there the truncation error (h/2)|u''| still dominates)"
+    return (f"you predicted h = {h:.3g}; the error of the forward difference of sin at x = 1 is "
+            f"smallest near 2 sqrt(eps) = {H_FORWARD_STAR:.2g} (accepted: within a factor "
+            f"{PREDICT_FACTOR:g}, {lo:.1g} .. {hi:.1g}){hint}")
+
+
+PREDICT = Exercise(
+    "01.predict_forward_step",
+    calls={"predict": Call()},
+    hidden=["dem_edu.fd.truncation.optimal_step", "dem_edu.fd.truncation.roundoff_estimate"],
+    checks=[Check("best_step", 2, _predicted_step,
+                  "truncation (h/2)|u''| falls with h, round-off ~ eps |u| / h grows")],
+    hints=("Two errors compete: the truncation error, which you know, and round-off: each "
+           "sample is stored with a relative error of about eps = 2.2e-16.",
+           "The subtraction u(x+h) - u(x) keeps an absolute error of about eps |u|; dividing by "
+           "h makes it eps |u| / h. Where is (h/2)|u''| + eps |u| / h smallest?",
+           "Set the derivative of (h/2)|u''| + 2 eps |u| / h to zero; at x = 1 |u| = |u''| "
+           "for sin, so h is a small multiple of sqrt(eps)."),
+)
+
+# -- 01.roundoff_step (break it: where round-off overtakes truncation) ---------------------------
+# u = exp(k x): |u / u'''| = k^-3 everywhere. Central difference: truncation (h^2/6)|u'''|,
+# round-off about eps |u| / h (two samples rounded by eps, over 2h). E(h) is smallest at
+# h*^3 = 3 eps |u| / |u'''|, h* = (3 eps)^(1/3) / k: the same relative accuracy at every point
+# (x0 k in [0, 1], so rounding x0 + h adds no more than eps), and averaging over the points only
+# smooths the noise of the rounding. The measured minimum sits below h* by the ratio of the
+# typical to the worst-case rounding (to the power 1/3) and up to one candidate spacing:
+# accepted within a factor ROUNDOFF_FACTOR of h*.
+
+H_CANDIDATES = np.geomspace(1e-1, 1e-12, 111)
+ROUNDOFF_FACTOR = 3.0
+ROUNDOFF_K = {"k1": 1.0, "k40": 40.0, "k0p3": 0.3}
+ROUNDOFF_CALLS = {name: Call(k, np.linspace(0.0, 1.0, 41) / k, H_CANDIDATES)
+                  for name, k in ROUNDOFF_K.items()}
+
+
+def _best_step(r, name: str) -> float:
+    k = r.calls[name].args[0]
+    return as_float(r[name], what=f"best_central_step(k = {k:g})")
+
+
+def _is_candidate(r):
+    for name in ROUNDOFF_CALLS:
+        h = _best_step(r, name)
+        if not np.any(np.isclose(h, H_CANDIDATES, rtol=1e-9, atol=0.0)):
+            return (f"returned h = {h:.4g} for k = {r.calls[name].args[0]:g}, which is not one "
+                    f"of the candidate steps h given (return the step, not an error)")
+    return None
+
+
+def _near_theory(r):
+    for name in ROUNDOFF_CALLS:
+        k = r.calls[name].args[0]
+        h = _best_step(r, name)
+        h_star = (3.0 * EPS) ** (1.0 / 3.0) / k
+        if h_star / ROUNDOFF_FACTOR <= h <= h_star * ROUNDOFF_FACTOR:
+            continue
+        hint = ""
+        if h == H_CANDIDATES.min():
+            hint = (" (the smallest candidate: the error there is round-off, orders of magnitude "
+                    "above the minimum; compare the errors, smaller h is not always better)")
+        elif h == H_CANDIDATES.max():
+            hint = " (the largest candidate: is it the largest error, argmax instead of argmin?)"
+        elif h > 0 and abs(np.log(h / (2.0 * np.sqrt(EPS) / k))) < np.log(ROUNDOFF_FACTOR):
+            hint = (" (that is where a forward difference stops improving, 2 sqrt(eps) / k: is "
+                    "your stencil centred, with u(x+h) and u(x-h)?)")
+        return (f"for u = exp({k:g} x) the central difference is most accurate near h* = "
+                f"(3 eps)^(1/3) / k = {h_star:.3g} (accepted: within a factor "
+                f"{ROUNDOFF_FACTOR:g}); you found h = {h:.3g}{hint}")
+    return None
+
+
+def _scales(r):
+    h1, h40 = _best_step(r, "k1"), _best_step(r, "k40")
+    ratio = h1 / h40
+    assert 40.0 / 2.0 <= ratio <= 40.0 * 2.0, (
+        f"the best step for exp(x) over that for exp(40 x) is {ratio:.3g}: h* is a length and "
+        f"scales with the length 1/k over which u changes, so the ratio is 40 (within a factor "
+        f"2)")
+
+
+ROUNDOFF = Exercise(
+    "01.roundoff_step",
+    calls=ROUNDOFF_CALLS,
+    hidden=["dem_edu.fd.truncation.optimal_step", "dem_edu.fd.truncation.convergence_study",
+            "dem_edu.fd.truncation.roundoff_estimate"],
+    checks=[
+        Check("is_candidate", 1, _is_candidate, "return the candidate step h of least error"),
+        Check("near_theory", 3, _near_theory,
+              "truncation (h^2/6)|u'''| against round-off eps |u| / h"),
+        Check("scales_with_k", 1, _scales, "the best step is proportional to 1/k"),
+    ],
+    hints=("Compute the central difference of exp(k x) at every x0 for every candidate h "
+           "(broadcasting: x0[None, :] and h[:, None]) and compare with the exact k exp(k x0).",
+           "Use the relative error |D - u'| / |u'|, average it over the points x0 for each h, "
+           "and pick the h where that average is smallest (np.argmin).",
+           "Expect an answer near (3 eps)^(1/3) / k, about 1e-5 / k: if you get the smallest "
+           "candidate, your error is not measured against the exact derivative."),
+)
+
+EXERCISES = [FORWARD, SECOND, ORDER, PREDICT, ROUNDOFF, AMPLIFICATION, PLOT]

@@ -120,6 +120,12 @@ def _seed_row(r):
 
 SEED_STEP = Exercise(
     "02.seed_step",
+    hints=("Eqs. (5) and (6) are forward differences: each new value is the old one plus the old "
+           "rate times dt. Which rate belongs to omega, which to theta?",
+           "Use only the old state for omega_new and theta_new; eq. (7) is evaluated afterwards, "
+           "at the new angle.",
+           "omega_new = omega + alpha*dt, theta_new = theta + omega*dt (the old omega), "
+           "alpha_new = -(g/L)*sin(theta_new)."),
     calls=STEP_CALLS,
     hidden=["dem_edu.pendulum.angular_acceleration", "dem_edu.pendulum.seed_scheme",
             "dem_edu.pendulum.seed_table", "dem_edu.pendulum.simulate",
@@ -229,6 +235,11 @@ def _grows(r):
 
 EXACT_PERIOD = Exercise(
     "02.exact_period",
+    hints=("A full swing is four quarter swings, each from rest at theta0 down to the bottom; "
+           "the quarter swing's time is the integral above.",
+           "The integral is sqrt(L/g) K(k) with k = sin(theta0/2): K is "
+           "scipy.special.ellipk, which takes the parameter m = k**2, not k.",
+           "T = 4 sqrt(L/g) ellipk(sin(theta0/2)**2)."),
     calls={name: Call(*args) for name, args in
            {**PERIOD_LIMIT, **PERIOD_SERIES, **PERIOD_LARGE}.items()},
     hidden=["dem_edu.pendulum.exact_period", "dem_edu.pendulum.exact_solution"],
@@ -291,9 +302,13 @@ def _potential(r):
     m, g, L = r.calls["heights"].args[2:]
     E = _energy(r, "heights")
     expected = m * g * L * _HEIGHT_OVER_L
+    hint = ""
+    if np.allclose(E, m * g * L * (1.0 - np.cos(np.deg2rad(_THETA_H))), rtol=1e-9, atol=1e-12):
+        hint = " (that is theta read as degrees: the angles are in radians, use them as given)"
     assert np.allclose(E, expected, rtol=1e-12, atol=1e-12), (
         f"at rest at heights h = L(1 - cos theta) = [0, L/2, L, 2L] E must be m g h = "
-        f"{np.round(expected.ravel(), 6).tolist()} J; got {np.round(E.ravel(), 6).tolist()}")
+        f"{np.round(expected.ravel(), 6).tolist()} J; got {np.round(E.ravel(), 6).tolist()}"
+        f"{hint}")
 
 
 def _kinetic(r):
@@ -314,14 +329,20 @@ def _kinetic(r):
 
 ENERGY = Exercise(
     "02.energy",
+    hints=("Energy = kinetic + potential. The bob moves on a circle of radius L: its speed is "
+           "L |omega|.",
+           "The potential energy is m g times the height above the lowest point; at angle theta "
+           "the bob is L cos(theta) below the pivot.",
+           "E = (1/2) m (L omega)^2 + m g L (1 - cos theta), element by element with NumPy."),
     calls=ENERGY_CALLS,
     hidden=["dem_edu.pendulum.energy"],
     checks=[
         Check("zero_at_rest", 1, _zero_at_rest, "E = 0 with the bob at rest at the bottom"),
         Check("conserved_exact_swing", 3, _conserved,
-              "the exact motion conserves (1/2) m L^2 omega^2 + m g L (1 - cos theta)"),
-        Check("potential_heights", 2, _potential, "potential energy m g L (1 - cos theta)"),
-        Check("kinetic_and_sum", 2, _kinetic, "kinetic energy (1/2) m L^2 omega^2"),
+              "the exact motion conserves kinetic plus potential energy"),
+        Check("potential_heights", 2, _potential,
+              "potential energy m g h, h the height of the bob above the bottom"),
+        Check("kinetic_and_sum", 2, _kinetic, "kinetic energy of the bob, whose speed is L omega"),
     ],
 )
 
@@ -395,6 +416,10 @@ def _axis_labels(r):
 
 PLOT_THETA = Exercise(
     "02.plot_theta",
+    hints=("One Figure, one axes (fig.add_subplot()), two calls of ax.plot: run a first.",
+           "Give each line its label with label=f\"dt = {dt_a:g} s\" and name both axes.",
+           "ax.plot(t_a, theta_a, label=f\"dt = {dt_a:g} s\"), the same for b, then "
+           "ax.set_xlabel(\"t [s]\") and ax.set_ylabel(\"theta [rad]\")."),
     calls=PLOT_CALLS,
     hidden=["dem_edu.figures.pendulum.seed_vs_exact_figure"],
     checks=[
@@ -404,4 +429,143 @@ PLOT_THETA = Exercise(
     ],
 )
 
-EXERCISES = [SEED_STEP, EXACT_PERIOD, ENERGY, PLOT_THETA]
+
+# -- 02.predict_energy_factor (prediction, asked before the energy-growth cell) -----------------
+# One step of eqs. (5)-(6) on theta'' = -w0^2 theta is the matrix [[1, dt], [-w0^2 dt, 1]]; in
+# the variables (w0 theta, omega) it is 1 + i w0 dt times a rotation, so the energy
+# (1/2) omega^2 + (1/2) w0^2 theta^2 (the squared length) grows by |1 + i x|^2 = 1 + x^2 exactly.
+
+X_PREDICT = 0.1                         # w0 dt of the question
+ENERGY_FACTOR = 1.0 + X_PREDICT**2
+ENERGY_FACTOR_TOL = 5e-4
+
+
+def _predicted_factor(r):
+    f = as_float(r["predict"], what="predict_energy_factor()")
+    if abs(f - ENERGY_FACTOR) <= ENERGY_FACTOR_TOL:
+        return None
+    hint = ""
+    if abs(f - math.sqrt(ENERGY_FACTOR)) <= ENERGY_FACTOR_TOL:
+        hint = (" (that is the growth of the amplitude, the modulus of the eigenvalue; the "
+                "energy is quadratic in the amplitude: square it)")
+    elif abs(f - 1.0) <= ENERGY_FACTOR_TOL:
+        hint = " (forward Euler does not conserve the energy: it gains some at every step)"
+    elif abs(f - (1.0 + X_PREDICT)) <= ENERGY_FACTOR_TOL:
+        hint = " (that is 1 + w0 dt: take the squared modulus of 1 + i w0 dt)"
+    elif f < 1.0:
+        hint = " (below 1: the swing of the seed's scheme grows, it does not decay)"
+    return (f"you predicted {f:.6g}; at w0 dt = {X_PREDICT:g} the energy of the linearised "
+            f"swing grows by |1 + i w0 dt|^2 = {ENERGY_FACTOR:.6g} per step (accepted: within "
+            f"{ENERGY_FACTOR_TOL:g}){hint}")
+
+
+PREDICT_FACTOR = Exercise(
+    "02.predict_energy_factor",
+    calls={"predict": Call()},
+    hidden=["dem_edu.pendulum.simulate", "dem_edu.pendulum.seed_scheme"],
+    checks=[Check("energy_factor", 2, _predicted_factor,
+                  "the energy is the squared length of (w0 theta, omega)")],
+    hints=("In the variables (w0 theta, omega) the energy is half the squared length of the "
+           "state vector.",
+           "The eigenvalues of the step matrix are 1 +- i w0 dt: one step multiplies the length "
+           "by their modulus.",
+           "The energy goes as the length squared: |1 + i w0 dt|^2 at w0 dt = 0.1."),
+)
+
+# -- 02.over_the_top (break it: count the steps until the seed's scheme goes over the top) ------
+# Theory: to leading order in dt, one forward-Euler step raises E = (1/2) omega^2 + w0^2 (1 -
+# cos theta) by (dt^2 w0^2 / 2)(w0^2 sin^2 theta + omega^2 cos theta) <= x^2 E, x = w0 dt (as
+# sin^2 theta <= 2 (1 - cos theta) and cos theta <= 1), with equality for small swings. Going over
+# the top needs E >= 2 w0^2, from E0 = w0^2 (1 - cos theta0): at least
+#     n_lin = ln(2 / (1 - cos theta0)) / ln(1 + x^2) steps.
+# Near the top the pump is weaker (sin theta < theta), so the count exceeds n_lin, by less than
+# a factor OVER_FACTOR for starts |theta0| <= 0.6 rad; halving dt multiplies the count by
+# ln(1 + x^2) / ln(1 + x^2 / 4) (-> 4) to leading order: accepted within OVER_SCALE_TOL.
+
+OVER_CALLS = {
+    "seed": Call(math.pi / 10, 0.05, 10.0, 1.0),
+    "seed_half": Call(math.pi / 10, 0.025, 10.0, 1.0),
+    "moon": Call(0.5, 0.1, 1.62, 0.4),
+    "left": Call(-0.6, 0.04, 9.81, 0.7),
+}
+OVER_FACTOR = 2.0
+OVER_SCALE_TOL = 0.1
+N_MAX_OVER = 100_000
+
+
+def _n_lin(theta0: float, dt: float, g: float, L: float, height: float = 2.0) -> float:
+    x2 = (g / L) * dt * dt
+    return math.log(height / (1.0 - math.cos(theta0))) / math.log1p(x2)
+
+
+def _count(r, name: str) -> float:
+    n = as_float(r[name], what=f"steps_over_the_top{r.calls[name].args}")
+    return n
+
+
+def _integer_count(r):
+    for name, call in r.calls.items():
+        n = _count(r, name)
+        if n == -1:
+            return (f"at theta0 = {call.args[0]:g} rad, dt = {call.args[1]:g} s your bob never "
+                    f"went over the top in {N_MAX_OVER} steps: the seed's scheme gains energy at "
+                    f"every step; did you use the NEW omega in the theta update (that is "
+                    f"semi-implicit Euler, whose energy stays bounded)?")
+        if not (n >= 1 and n == round(n)):
+            return (f"at theta0 = {call.args[0]:g} rad, dt = {call.args[1]:g} s you returned "
+                    f"{n:.6g}: the answer is a count of steps, a whole number >= 1, not a time")
+    return None
+
+
+def _energy_bound(r):
+    for name, (theta0, dt, g, L) in ((n, c.args) for n, c in r.calls.items()):
+        n = _count(r, name)
+        lo = _n_lin(theta0, dt, g, L)
+        if lo <= n <= OVER_FACTOR * lo:
+            continue
+        hint = ""
+        if n == -1:
+            hint = " (-1: it never went over; forward Euler must)"
+        elif n > 0 and abs(n - _n_lin(theta0, dt, g, L, height=1.0)) <= 0.5 * lo and n < lo:
+            hint = (" (that is about where the energy reaches m g L, the bob horizontal at "
+                    "|theta| = pi/2: over the top means |theta| > pi)")
+        elif n > 0 and n != round(n):
+            hint = " (not a whole number: return the count of steps, not the time)"
+        return (f"at theta0 = {theta0:g} rad, dt = {dt:g} s, g/L = {g / L:.4g} 1/s^2: the energy "
+                f"grows by at most 1 + (w0 dt)^2 per step and must reach 2 m g L, so the bob "
+                f"needs at least {lo:.1f} steps to go over, and (weaker pumping near the top) "
+                f"fewer than {OVER_FACTOR:g} times that; you found {n:.6g}{hint}")
+    return None
+
+
+def _dt_scaling(r):
+    theta0, dt, g, L = r.calls["seed"].args
+    ratio = _count(r, "seed_half") / _count(r, "seed")
+    x2 = (g / L) * dt * dt
+    want = math.log1p(x2) / math.log1p(x2 / 4.0)
+    assert abs(ratio - want) <= OVER_SCALE_TOL * want, (
+        f"halving dt from {dt:g} s multiplied your count by {ratio:.4g}; the energy gain per "
+        f"step goes as (w0 dt)^2, so the count must grow by ln(1 + x^2)/ln(1 + x^2/4) = "
+        f"{want:.4g} (within {100 * OVER_SCALE_TOL:g} %)")
+
+
+OVER_THE_TOP = Exercise(
+    "02.over_the_top",
+    calls=OVER_CALLS,
+    hidden=["dem_edu.figures.animations.pendulum_blowup_animation"],
+    checks=[
+        Check("integer_count", 1, _integer_count, "the first step n with |theta_n| > pi"),
+        Check("energy_bound", 3, _energy_bound,
+              "forward Euler's energy gain per step, at most a factor 1 + (w0 dt)^2"),
+        Check("dt_scaling", 1, _dt_scaling, "the count grows as 1/dt^2"),
+    ],
+    hints=("Run the seed's scheme from rest at theta0 (your own loop of eqs. (5)-(7), or "
+           "pendulum.simulate with enough steps) and watch |theta|.",
+           "Going over the top means passing the highest point, |theta| > pi; return the index "
+           "of the first step where that happens (the state at step n is the one after n "
+           "updates).",
+           "Loop: theta, omega = theta + omega*dt, omega - (g/L)*sin(theta)*dt, counting n; stop "
+           "when abs(theta) > pi, or return -1 after 100 000 steps."),
+)
+
+EXERCISES = [SEED_STEP, EXACT_PERIOD, ENERGY, PREDICT_FACTOR, OVER_THE_TOP, PLOT_THETA]

@@ -1,5 +1,6 @@
 EXERCISE = "01.amplification_factor"
 FAILS = ["limits", "one_ftcs_step"]
+CAUSE = 'theta = 0 .*must be 1'
 
 import numpy as np  # noqa: E402
 

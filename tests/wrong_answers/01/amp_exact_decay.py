@@ -1,5 +1,6 @@
 EXERCISE = "01.amplification_factor"
 FAILS = ["limits", "one_ftcs_step"]
+CAUSE = 'multiplies the mode theta = 5\\.8905'
 
 import numpy as np  # noqa: E402
 

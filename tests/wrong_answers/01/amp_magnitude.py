@@ -1,5 +1,6 @@
 EXERCISE = "01.amplification_factor"
 FAILS = ["limits", "one_ftcs_step"]
+CAUSE = '\\|G\\|'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "01.amplification_factor"
 FAILS = ["limits", "one_ftcs_step"]
+CAUSE = 'factor 2 is missing'
 
 import numpy as np  # noqa: E402
 

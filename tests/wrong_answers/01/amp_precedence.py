@@ -1,5 +1,6 @@
 EXERCISE = "01.amplification_factor"
 FAILS = ["limits", "one_ftcs_step"]
+CAUSE = 'unchanged by the step'
 
 import numpy as np  # noqa: E402
 

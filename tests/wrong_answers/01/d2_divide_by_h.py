@@ -1,5 +1,6 @@
 EXERCISE = "01.central_second_difference"
 FAILS = ["exact_for_cubic", "leading_error", "second_order", "difference_of_differences"]
+CAUSE = 'divide by h\\*\\*2, not h'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "01.central_second_difference"
 FAILS = ["exact_for_cubic", "difference_of_differences"]
+CAUSE = "at index 7 .*expected u'' = 9\\.6"
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "01.forward_difference"
 FAILS = ["exact_for_quadratic", "telescopes", "leading_error"]
+CAUSE = "off u'\\(x_i\\) \\+ \\(h/2\\) u''"
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "01.forward_difference"
 FAILS = ["exact_for_quadratic", "telescopes", "first_order", "leading_error"]
+CAUSE = 'divide by h, not 2h'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "01.forward_difference"
 FAILS = ["exact_for_quadratic", "telescopes", "first_order", "leading_error"]
+CAUSE = 'shape \\(9,\\), expected \\(8,\\)'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "01.forward_difference"
 FAILS = ["exact_for_quadratic", "telescopes", "first_order"]
+CAUSE = "off u'\\(x_i\\) \\+ \\(h/2\\) u'' .* by up to 12\\.5"
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "01.observed_order"
 FAILS = ["least_squares"]
+CAUSE = 'slope between the end points'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "01.observed_order"
 FAILS = ["exact_power_law", "sign_ignored", "least_squares"]
+CAUSE = 'for error = C h\\^1\\.5 the order is 1\\.5; got 1\\.3'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "01.observed_order"
 FAILS = ["least_squares"]
+CAUSE = 'least-squares slope is 1\\.027'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "01.observed_order"
 FAILS = ["exact_power_law", "sign_ignored", "least_squares"]
+CAUSE = 'same logarithm'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "01.plot_convergence"
 FAILS = ["axis_labels"]
+CAUSE = 'x label .* should name the step h'
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402

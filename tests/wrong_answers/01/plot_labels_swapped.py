@@ -1,5 +1,6 @@
 EXERCISE = "01.plot_convergence"
 FAILS = ["line_data", "slopes"]
+CAUSE = 'labels swapped'
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402

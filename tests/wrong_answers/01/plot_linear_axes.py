@@ -1,5 +1,6 @@
 EXERCISE = "01.plot_convergence"
 FAILS = ["log_axes"]
+CAUSE = 'log-log axes'
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402

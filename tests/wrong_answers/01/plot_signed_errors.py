@@ -1,5 +1,6 @@
 EXERCISE = "01.plot_convergence"
 FAILS = ["line_data"]
+CAUSE = 'signed errors'
 
 from matplotlib.figure import Figure  # noqa: E402
 

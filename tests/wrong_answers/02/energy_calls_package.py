@@ -1,5 +1,6 @@
 EXERCISE = "02.energy"
 FAILS = ["zero_at_rest", "conserved_exact_swing", "potential_heights", "kinetic_and_sum"]
+CAUSE = 'E must be 0'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "02.energy"
 FAILS = ["conserved_exact_swing", "potential_heights"]
+CAUSE = 'radians'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "02.energy"
 FAILS = ["conserved_exact_swing", "kinetic_and_sum"]
+CAUSE = 'kinetic, \\(1/2\\) m v\\^2'
 
 import numpy as np  # noqa: E402
 

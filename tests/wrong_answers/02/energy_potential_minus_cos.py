@@ -1,5 +1,6 @@
 EXERCISE = "02.energy"
 FAILS = ["zero_at_rest", "potential_heights"]
+CAUSE = 'E must be 0'
 
 import numpy as np  # noqa: E402
 

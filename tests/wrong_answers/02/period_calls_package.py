@@ -1,5 +1,6 @@
 EXERCISE = "02.exact_period"
 FAILS = ["small_angle_limit", "amplitude_series", "large_amplitude", "grows_and_even"]
+CAUSE = 'not available while grading'
 
 import math  # noqa: E402
 

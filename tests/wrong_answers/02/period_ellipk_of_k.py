@@ -1,5 +1,6 @@
 EXERCISE = "02.exact_period"
 FAILS = ["small_angle_limit", "amplitude_series", "large_amplitude"]
+CAUSE = 'K at m = k'
 
 import math  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "02.exact_period"
 FAILS = ["amplitude_series", "large_amplitude"]
+CAUSE = 'period must grow with the amplitude'
 
 import math  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "02.exact_period"
 FAILS = ["amplitude_series", "large_amplitude"]
+CAUSE = 'must follow 1 \\+ theta0\\^2/16 \\+ 11 theta0\\^4/3072'
 
 import math  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "02.exact_period"
 FAILS = ["amplitude_series", "large_amplitude", "grows_and_even"]
+CAUSE = 'small-angle period'
 
 import math  # noqa: E402
 

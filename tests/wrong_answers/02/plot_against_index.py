@@ -1,5 +1,6 @@
 EXERCISE = "02.plot_theta"
 FAILS = ["line_data"]
+CAUSE = 'against t .* x in 0\\.\\.600'
 
 
 def plot_theta(t_a, theta_a, dt_a, t_b, theta_b, dt_b):

@@ -1,5 +1,6 @@
 EXERCISE = "02.plot_theta"
 FAILS = ["axis_labels_scales"]
+CAUSE = 'horizontal axis is the time'
 
 
 def plot_theta(t_a, theta_a, dt_a, t_b, theta_b, dt_b):

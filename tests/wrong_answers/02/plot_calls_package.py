@@ -1,5 +1,6 @@
 EXERCISE = "02.plot_theta"
 FAILS = ["line_data", "line_labels", "axis_labels_scales"]
+CAUSE = '2 axes, expected exactly one'
 
 
 def plot_theta(t_a, theta_a, dt_a, t_b, theta_b, dt_b):

@@ -1,5 +1,6 @@
 EXERCISE = "02.plot_theta"
 FAILS = ["line_labels"]
+CAUSE = "labels must be \\['dt = 0\\.01 s'"
 
 
 def plot_theta(t_a, theta_a, dt_a, t_b, theta_b, dt_b):

@@ -1,5 +1,6 @@
 EXERCISE = "02.seed_step"
 FAILS = ["omega_eq5", "theta_eq6_old_omega", "alpha_eq7_new_theta", "seed_printed_row"]
+CAUSE = 'NEW omega'
 
 
 def seed_step(theta, omega, alpha, dt, g, L):

@@ -1,5 +1,6 @@
 EXERCISE = "02.seed_step"
 FAILS = ["alpha_eq7_new_theta"]
+CAUSE = 'new alpha must be -\\(g/L\\) sin\\(theta_new\\)'
 
 import math  # noqa: E402
 

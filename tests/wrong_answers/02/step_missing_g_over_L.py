@@ -1,5 +1,6 @@
 EXERCISE = "02.seed_step"
 FAILS = ["alpha_eq7_new_theta"]
+CAUSE = 'g/L is missing'
 
 import math  # noqa: E402
 

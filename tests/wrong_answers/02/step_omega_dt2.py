@@ -1,5 +1,6 @@
 EXERCISE = "02.seed_step"
 FAILS = ["omega_eq5", "seed_printed_row"]
+CAUSE = 'omega \\+ alpha\\*dt'
 
 import math  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "02.seed_step"
 FAILS = ["theta_eq6_old_omega"]
+CAUSE = 'NEW omega'
 
 import math  # noqa: E402
 

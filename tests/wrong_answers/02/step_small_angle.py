@@ -1,5 +1,6 @@
 EXERCISE = "02.seed_step"
 FAILS = ["alpha_eq7_new_theta"]
+CAUSE = 'small-angle'
 
 
 def seed_step(theta, omega, alpha, dt, g, L):
