@@ -290,6 +290,37 @@ def test_in_notebook_check_prints_per_check_results(capsys):
     assert "FAIL  0/2  exact_for_linear" in out and "slope" in out
 
 
+def test_in_notebook_check_of_an_unsolved_stub_runs_nothing(capsys, monkeypatch):
+    from dem_edu.grading import grader
+    from dem_edu.grading.release import strip_solution
+
+    cell = strip_solution(textwrap.dedent("""
+        def forward_difference(u, h):
+            \"\"\"The forward difference.\"\"\"
+            ### BEGIN SOLUTION
+            return (u[1:] - u[:-1]) / h
+            ### END SOLUTION
+        """), FD)
+    stub = _as_ipython_cell(cell, "forward_difference")
+    ran = []
+    monkeypatch.setattr(grader, "grade_source", lambda *a, **k: ran.append(a) or ([], []))
+    check(FD, stub)
+    out = capsys.readouterr().out
+    assert not ran                                       # no child for a known verdict
+    assert f"{FD}: 0/5 points" in out and out.count("FAIL") == 3 and "not solved yet" in out
+    # the same raise behind a branch is an answer: it is graded
+    branch = _as_ipython_cell("""
+        def forward_difference(u, h):
+            if h < 0:
+                from dem_edu.grading import Unsolved
+                raise Unsolved("00.forward_difference")
+            return (u[1:] - u[:-1]) / h
+        """, "forward_difference")
+    check(FD, branch)
+    capsys.readouterr()
+    assert len(ran) == 1
+
+
 def test_in_notebook_check_without_checks_says_so(capsys):
     check("97.anything", lambda x: x)
     assert "cannot be checked yet" in capsys.readouterr().out

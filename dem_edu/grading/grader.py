@@ -252,6 +252,32 @@ def grade_notebook(path: str | os.PathLike, **options) -> SubmissionResult:
 
 # -- in the notebook ---------------------------------------------------------------------------
 
+def _is_released_stub(func, exercise_id: str) -> bool:
+    """True when ``func`` is exactly the released stub of ``exercise_id``: its body (after a
+    docstring) is ``from dem_edu.grading import Unsolved`` and ``raise Unsolved("<id>")``, so
+    every call raises and nothing needs to run."""
+    try:
+        tree = ast.parse(textwrap.dedent(inspect.getsource(func)))
+    except (OSError, TypeError, SyntaxError):
+        return False
+    if len(tree.body) != 1 or not isinstance(tree.body[0], ast.FunctionDef):
+        return False
+    body = tree.body[0].body
+    if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
+            and isinstance(body[0].value.value, str):
+        body = body[1:]
+    if len(body) != 2:
+        return False
+    imp, rai = body
+    return (isinstance(imp, ast.ImportFrom) and imp.module == "dem_edu.grading"
+            and [a.name for a in imp.names] == ["Unsolved"] and imp.names[0].asname is None
+            and isinstance(rai, ast.Raise) and isinstance(rai.exc, ast.Call)
+            and isinstance(rai.exc.func, ast.Name) and rai.exc.func.id == "Unsolved"
+            and len(rai.exc.args) == 1 and not rai.exc.keywords
+            and isinstance(rai.exc.args[0], ast.Constant)
+            and rai.exc.args[0].value == exercise_id)
+
+
 def _function_source(func) -> str | None:
     """The code to run in the child for ``func``: its whole notebook cell, or (a function in a
     file) the file's top-level imports and the function's definition."""
@@ -339,7 +365,14 @@ def check(exercise_id: str, func, *, timeout: float | None = None) -> None:
         return
     source = _function_source(func)
     note = ""
-    if source is None:
+    if source is not None and _is_released_stub(func, exercise_id):
+        # the released stub raises at every call: the grader's verdict is known without a
+        # child process (every call fails with Unsolved), so say it at once
+        reason = f"NotImplementedError: exercise {exercise_id} is not solved yet"
+        results = exercise.judge({}, {name: reason for name in exercise.calls})
+        note = "  (not solved yet: write your solution between ### BEGIN SOLUTION and " \
+               "### END SOLUTION)"
+    elif source is None:
         note = "  (run in this process: your function's source could not be found)"
         results = _in_process(exercise, func)
     else:
