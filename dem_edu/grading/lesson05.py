@@ -13,7 +13,17 @@ Every expected value is derived here, independently of the package:
   of m* δ̈ = -K δ^{3/2} for δ_max and t_c; the speed scalings δ_max ∝ v^{4/5}, t_c ∝ v^{-1/5};
 * the plotted loop: the line data read back and compared with the ODE solution at the
   contract's times, the end point (δ = 0, f = -γ e v0: the unclipped dashpot pulls), the spring
-  line k δ and the labels.
+  line k δ and the labels;
+* the break-it exercise (the largest stable Δt of velocity Verlet on a spring-dashpot held
+  closed): the eigenvalues of the method's one-step map, written out here from the method's
+  definition (the dashpot evaluated at the predictor v_n + a_n Δt), give the onset of growth,
+  where an eigenvalue reaches -1: h² + 8ζh - 4 = 0 in h = ω0Δt, ζ = γ/(2 sqrt(k m*)); the
+  student's measured Δt must lie within 1 % of it;
+* the prediction: a choice among stated options, judged by membership and against that limit.
+
+Failure messages name a slip only when the returned value has its signature (the ratio or the
+value the slip produces, computed here from the inputs); otherwise they say where and by how
+much the value is wrong.
 """
 
 from __future__ import annotations
@@ -24,7 +34,7 @@ import re
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from dem_edu.grading import Call, Check, Exercise, as_array, as_float, as_tuple
+from dem_edu.grading import Call, Check, Exercise, as_array, as_float, as_tuple, first_mismatch
 
 _HIDE_LINEAR = ["dem_edu.contact.parameters.linear_from_restitution",
                 "dem_edu.contact.parameters.linear_from_stiffness",
@@ -124,15 +134,37 @@ def _measured(r):
     return out
 
 
+def _close(a: float, b: float, rtol: float = 1e-3) -> bool:
+    return abs(a - b) <= rtol * abs(b)
+
+
+def _lfr_slip(e, t_c, m, k, gamma) -> str:
+    """The slip whose signature (k, gamma) has, or ""."""
+    ln_e = math.log(e)
+    g_exp = -2.0 * m * ln_e / t_c                     # gamma = 2 m* eta, eta = -ln(e)/t_c
+    if gamma < 0:
+        return " (your gamma < 0: is the sign of ln e lost? ln e < 0 for e < 1)"
+    if _close(gamma, 0.5 * g_exp):
+        return " (your gamma is half the one needed: a factor 2 missing between eta and gamma?)"
+    if _close(gamma, g_exp / math.log(10.0)):
+        return " (your gamma is smaller by ln 10: the natural logarithm, not log10)"
+    if _close(k, m * math.pi**2 / t_c**2):
+        return (" (your k is the undamped spring's: the contact lasts half a period of the "
+                "damped oscillation, whose frequency is lower than sqrt(k/m*); the eta^2 term "
+                "is missing)")
+    if _close(k, m * (4.0 * math.pi**2 + ln_e**2) / t_c**2):
+        return (" (your k is too stiff, as if omega = 2 pi/t_c: the contact lasts half a period, "
+                "not a full period)")
+    return ""
+
+
 def _lfr_restitution(r):
     for name, (e_m, _, k, gamma) in _measured(r).items():
         e, t_c, m = LFR_CASES[name]
         assert abs(e_m - e) <= 1e-6, (
             f"with your k = {k:.6g} N/m, gamma = {gamma:.6g} N s/m and m* = {m:g} kg the "
             f"collision (solved by solve_ivp) rebounds with e = {e_m:.6g}, not {e:g}"
-            + (" (gamma < 0: is ln e's sign lost? ln e < 0 for e < 1)" if gamma < 0 else "")
-            + (" (is gamma = -2 m* ln(e)/t_c, with the factor 2?)" if 0 < gamma and
-               abs(e_m - math.sqrt(e)) < 0.05 * e else ""))
+            + _lfr_slip(e, t_c, m, k, gamma))
 
 
 def _lfr_duration(r):
@@ -140,8 +172,8 @@ def _lfr_duration(r):
         e, t_c, m = LFR_CASES[name]
         assert abs(t_m / t_c - 1.0) <= 1e-6, (
             f"with your k = {k:.6g} N/m, gamma = {gamma:.6g} N s/m and m* = {m:g} kg the "
-            f"overlap lasts {t_m:.6g} s, not t_c = {t_c:g} s: t_c = pi/omega is half a "
-            f"period, and omega^2 = k/m* - eta^2 (k = m*(omega^2 + eta^2))")
+            f"overlap lasts {t_m:.6g} s, not t_c = {t_c:g} s ({(t_m / t_c - 1) * 100:+.3g} %)"
+            + _lfr_slip(e, t_c, m, k, gamma))
 
 
 def _lfr_elastic(r):
@@ -152,7 +184,9 @@ def _lfr_elastic(r):
     k_exp = m * math.pi**2 / t_c**2            # half a period of sqrt(k/m*) lasts t_c
     assert abs(k / k_exp - 1.0) <= 1e-9, (
         f"e = 1, t_c = {t_c:g} s, m* = {m:g} kg: half a period pi sqrt(m*/k) = t_c gives "
-        f"k = {k_exp:.6g} N/m, got {k:.6g} N/m")
+        f"k = {k_exp:.6g} N/m, got {k:.6g} N/m"
+        + (" (4 times too stiff: the contact lasts half a period, not a full period)"
+           if _close(k, 4.0 * k_exp) else ""))
 
 
 def _lfr_mass(r):
@@ -170,12 +204,18 @@ LINEAR_FROM_RESTITUTION = Exercise(
            "beads_double_mass": Call(0.5, 1.0e-4, 5.2e-6)},
     hidden=_HIDE_LINEAR,
     checks=[
-        Check("restitution", 3, _lfr_restitution,
-              "eta = -ln(e)/t_c, gamma = 2 m* eta"),
-        Check("contact_time", 3, _lfr_duration, "omega = pi/t_c, k = m*(omega^2 + eta^2)"),
+        Check("restitution", 3, _lfr_restitution),
+        Check("contact_time", 3, _lfr_duration),
         Check("elastic_limit", 1, _lfr_elastic),
         Check("mass_scaling", 1, _lfr_mass),
     ],
+    hints=("Two unknowns, two conditions: the decay of the solution over the contact sets the "
+           "restitution, its frequency sets the duration. Which part of delta(t) carries "
+           "each?",
+           "delta(t) = (v0/omega) exp(-eta t) sin(omega t): the contact ends when omega t = pi, "
+           "and the speed there is e v0 = v0 exp(-eta t_c). Solve both for eta and omega.",
+           "eta = gamma/(2 m*) and omega^2 = k/m* - eta^2: turn eta and omega back into gamma "
+           "and k (keep the eta^2 term)."),
 )
 
 # -- 05.restitution ----------------------------------------------------------------------------
@@ -185,6 +225,24 @@ REST_CASES = {"beads": (5.4e3, 0.0726, 2.6e-6), "light": (1.0e3, 0.05, 1.0e-3),
               "heavy": (1.0e6, 1.2e3, 1.0), "near_critical": (2.0e4, 2.5, 2.4e-4)}
 
 
+def _rest_slip(got, k, gamma, m, e_exp) -> str:
+    """The slip whose signature the returned e has, or ""."""
+    eta, w0 = gamma / (2.0 * m), math.sqrt(k / m)
+    if _close(got, e_exp**2, 1e-6):
+        return " (that is e squared: the contact lasts half a period, not a full period)"
+    if got > 0 and _close(got, 1.0 / e_exp, 1e-6):
+        return " (that is 1/e: the exponent's sign, the overlap decays as exp(-eta t))"
+    if _close(got, math.exp(-math.pi * eta / w0), 1e-6):
+        return (" (that uses the undamped frequency sqrt(k/m*): the dashpot slows the "
+                "oscillation, the damped frequency is lower)")
+    two_eta = 2.0 * eta
+    if w0 > two_eta and _close(got, math.exp(-math.pi * two_eta / math.sqrt(w0**2 - two_eta**2)),
+                               1e-6):
+        return (" (that decays twice as fast: m* delta'' + gamma delta' gives the decay rate "
+                "gamma/(2 m*), with the factor 1/2)")
+    return ""
+
+
 def _rest_ode(r):
     for name, (k, gamma, m) in REST_CASES.items():
         got = as_float(r[name], "e")
@@ -192,10 +250,7 @@ def _rest_ode(r):
         assert abs(got - e_exp) <= 1e-7, (
             f"k = {k:g} N/m, gamma = {gamma:g} N s/m, m* = {m:g} kg: the collision (solved by "
             f"solve_ivp) rebounds with e = {e_exp:.6g}, you return {got:.6g}"
-            + (" (t_c = 2 pi/omega is a full period: the contact lasts half of it)"
-               if abs(got - e_exp**2) < 1e-6 else "")
-            + (" (is eta = gamma/(2 m*), and omega = sqrt(k/m* - eta^2)?)"
-               if abs(got - e_exp**2) >= 1e-6 else ""))
+            + _rest_slip(got, k, gamma, m, e_exp))
 
 
 def _rest_bounds(r):
@@ -224,11 +279,16 @@ RESTITUTION = Exercise(
            "beads_scaled": Call(7.0 * 5.4e3, 7.0 * 0.0726, 7.0 * 2.6e-6)},
     hidden=_HIDE_LINEAR,
     checks=[
-        Check("against_ode", 4, _rest_ode, "e = exp(-eta t_c), t_c = pi/omega"),
+        Check("against_ode", 4, _rest_ode),
         Check("bounds", 1, _rest_bounds),
         Check("elastic_limit", 1, _rest_elastic),
         Check("scale_free", 1, _rest_mass_free),
     ],
+    hints=("The restitution is the ratio of the speeds at the end and at the start of the "
+           "contact; the solution delta(t) of section 1 gives both.",
+           "The contact ends when delta returns to zero: at omega t_c = pi, with the damped "
+           "frequency omega, not sqrt(k/m*).",
+           "At t_c the speed has decayed by exp(-eta t_c), with eta = gamma/(2 m*)."),
 )
 
 # -- 05.hertz_peak -----------------------------------------------------------------------------
@@ -250,7 +310,9 @@ def _hint(ratio: float) -> str:
              2.0**-0.2: "R* = a a/(a + a) = a/2 for two equal spheres, not a",
              2.0**-0.4: "1/E* = (1 - nu^2)/E for each sphere: E* = E/(2(1 - nu^2)) for two "
                         "(E/(1 - nu^2) is a sphere on a rigid wall)",
-             0.5**0.8: "v is the relative approach speed (do not halve it)"}
+             0.5**0.8: "v is the relative approach speed (do not halve it)",
+             0.8**0.4: "the energy stored at delta_max is the integral of K delta^(3/2) "
+                       "d(delta), not 1/2 K delta^(5/2) as for a linear spring"}
     for r, text in slips.items():
         if abs(ratio / r - 1.0) < 1e-3:
             return f" ({text}?)"
@@ -287,9 +349,17 @@ def _hp_ode(r):
         assert abs(d / d_ode - 1.0) <= 1e-6, (
             f"{name}: solving m* delta'' = -K delta^(3/2) gives delta_max = {d_ode:.6g} m, "
             f"got {d:.6g} m")
+        k_tangent = 1.5 * K * math.sqrt(d_ode)
+        slip = ""
+        if _close(t, math.pi * math.sqrt(m_star / k_tangent), 1e-3):
+            slip = (" (that is half a period of a linear spring with the tangent stiffness at "
+                    "delta_max: a Hertz spring stiffens as it is pressed; integrate "
+                    "d(delta)/(d delta/dt) over the contact instead)")
+        elif _close(t, 0.5 * t_ode, 2e-3):
+            slip = " (that is the time to delta_max only: the contact lasts twice as long)"
         assert abs(t / t_ode - 1.0) <= 2e-3, (
-            f"{name}: solving m* delta'' = -K delta^(3/2) the contact lasts {t_ode:.6g} s "
-            f"(2.9432 delta_max/v), got {t:.6g} s ({(t / t_ode - 1) * 100:+.2f} %)")
+            f"{name}: solving m* delta'' = -K delta^(3/2) the contact lasts {t_ode:.6g} s, "
+            f"got {t:.6g} s ({(t / t_ode - 1) * 100:+.2f} %)" + slip)
 
 
 def _hp_scaling(r):
@@ -308,12 +378,20 @@ HERTZ_PEAK = Exercise(
            "glass_faster": Call(1.0e-3, 2500.0, 7.0e10, 0.25, 2.0)},
     hidden=_HIDE_HERTZ,
     checks=[
-        Check("energy_balance", 3, _hp_energy,
-              "1/2 m* v^2 = 2/5 K delta_max^(5/2), K = (4/3) E* sqrt(R*)"),
+        Check("energy_balance", 3, _hp_energy),
         Check("max_force", 2, _hp_force),
-        Check("against_ode", 2, _hp_ode, "t_c = 2 delta_max/v int_0^1 dx/sqrt(1 - x^(5/2))"),
+        Check("against_ode", 2, _hp_ode),
         Check("speed_scaling", 1, _hp_scaling),
     ],
+    hints=("First the pair: two identical spheres have an effective mass, radius and modulus "
+           "of their own (section 3 and section 1 give the rules). Then energy: the kinetic "
+           "energy 1/2 m* v^2 is all stored in the spring at delta_max.",
+           "The stored energy is the work integral of K delta^(3/2) from 0 to delta_max. For "
+           "the duration, energy conservation gives d(delta)/dt as a function of delta; the "
+           "contact lasts twice the time to delta_max.",
+           "With x = delta/delta_max, t_c = (2 delta_max/v) times the integral of "
+           "1/sqrt(1 - x^(5/2)) from 0 to 1: a pure number (scipy.integrate.quad, or a Beta "
+           "function after y = x^(5/2))."),
 )
 
 # -- 05.plot_force_overlap ---------------------------------------------------------------------
@@ -343,21 +421,50 @@ def _expected(name):
     return delta, k * delta + gamma * delta_dot
 
 
+def _closed_form(k, gamma, m, v0, omega):
+    """δ(t), δ̇(t) of the damped oscillator written with frequency ``omega`` (a slip's
+    signature when omega is not the damped one), t = linspace(0, π/omega, 201)."""
+    eta = gamma / (2.0 * m)
+    t = np.linspace(0.0, math.pi / omega, _N_TIMES)
+    decay = np.exp(-eta * t)
+    delta = v0 / omega * decay * np.sin(omega * t)
+    return delta, v0 * decay * (np.cos(omega * t) - eta / omega * np.sin(omega * t))
+
+
 def _loop(r):
     for name in PLOT_CASES:
+        k, gamma, m, v0 = PLOT_CASES[name]
         line = _ax(r, name).line("f")
         delta, f = _expected(name)
         x = as_array(line.x, shape=delta.shape, what="the overlaps of line 'f'")
         y = as_array(line.y, shape=delta.shape, what="the forces of line 'f'")
         d_scale, f_scale = np.max(np.abs(delta)), np.max(np.abs(f))
-        assert np.allclose(x, delta, rtol=0, atol=1e-7 * d_scale), (
-            f"case {name}: the overlaps delta(t) = (v0/omega) exp(-eta t) sin(omega t) at "
-            f"t = linspace(0, t_c, 201) differ from the ODE solution by up to "
-            f"{np.max(np.abs(x - delta)) / d_scale:.2g} of delta_max")
-        assert np.allclose(y, f, rtol=0, atol=1e-7 * f_scale), (
-            f"case {name}: the forces k delta + gamma d(delta)/dt differ from the ODE solution "
-            f"by up to {np.max(np.abs(y - f)) / f_scale:.2g} of f_max (sign of the dashpot: it "
-            f"resists the approach, d(delta)/dt > 0)")
+        if np.allclose(x, f, atol=1e-6 * f_scale) and np.allclose(y, delta,
+                                                                   atol=1e-6 * d_scale):
+            raise AssertionError(f"case {name}: the axes are swapped: the overlap goes on x, "
+                                 f"the force on y")
+        where = f"k = {k:g}, gamma = {gamma:g}, m* = {m:g}, v0 = {v0:g}, t = t_c*i/200"
+        problem = first_mismatch(x, delta, rtol=0.0, atol=1e-7 * d_scale, input_desc=where)
+        if problem:
+            w0 = math.sqrt(k / m)
+            d_undamped, _ = _closed_form(k, gamma, m, v0, w0)
+            slip = (" (these are the overlaps with the undamped frequency sqrt(k/m*): the "
+                    "dashpot lowers it to the damped frequency, and t_c with it)"
+                    if np.allclose(x, d_undamped, rtol=0, atol=1e-6 * d_scale) else "")
+            raise AssertionError(f"case {name}: the overlaps of line 'f' differ from the ODE "
+                                 f"solution, {problem}" + slip)
+        problem = first_mismatch(y, f, rtol=0.0, atol=1e-7 * f_scale, input_desc=where)
+        if problem:
+            _, dd = _linear_dense(k, gamma, m, v0, np.linspace(0.0, math.pi / math.sqrt(
+                k / m - (gamma / (2 * m))**2), _N_TIMES))
+            slip = ""
+            if np.allclose(y, k * delta - gamma * dd, rtol=0, atol=1e-6 * f_scale):
+                slip = (" (the sign of the dashpot: it resists the approach, so it adds to the "
+                        "spring while d(delta)/dt > 0)")
+            elif np.allclose(y, np.maximum(f, 0.0), rtol=0, atol=1e-6 * f_scale):
+                slip = " (the force is clipped at zero: the contract asks for the unclipped law)"
+            raise AssertionError(f"case {name}: the forces of line 'f' differ from the ODE "
+                                 f"solution, {problem}" + slip)
 
 
 def _end_pull(r):
@@ -369,11 +476,13 @@ def _end_pull(r):
         e = math.exp(-math.pi * eta / math.sqrt(k / m - eta**2))
         pull = -gamma * e * v0              # δ = 0, δ̇ = -e v0 at the end of the contact
         assert abs(x[-1]) <= 1e-6 * np.max(np.abs(x)), (
-            f"case {name}: the loop must end at delta = 0 (t = t_c = pi/omega), it ends at "
-            f"{x[-1]:.4g} m")
+            f"case {name}: the loop must end where the overlap returns to 0 (t = t_c), it "
+            f"ends at delta = {x[-1]:.4g} m")
         assert abs(y[-1] - pull) <= 1e-6 * abs(pull), (
-            f"case {name}: at the end the unclipped force is gamma d(delta)/dt = -gamma e v0 = "
-            f"{pull:.6g} N (the dashpot pulls), got {y[-1]:.6g} N")
+            f"case {name}: at the end (delta = 0) the unclipped force is the dashpot's alone, "
+            f"{pull:.6g} N (it pulls), got {y[-1]:.6g} N"
+            + (" (clipped at zero? the contract asks for the unclipped law)"
+               if abs(y[-1]) <= 1e-12 * abs(pull) else ""))
 
 
 def _spring_line(r):
@@ -404,11 +513,146 @@ PLOT_FORCE_OVERLAP = Exercise(
     hidden=["dem_edu.contact.parameters.linear_collision", "dem_edu.contact.collision.collide",
             "dem_edu.contact.normal.linear_force"],
     checks=[
-        Check("loop_data", 3, _loop, "line 'f': (delta(t), k delta + gamma d(delta)/dt)"),
+        Check("loop_data", 3, _loop),
         Check("end_pull", 2, _end_pull),
         Check("spring_line", 1, _spring_line),
         Check("axis_labels", 1, _labels),
     ],
+    hints=("Evaluate the closed-form delta(t) and d(delta)/dt of section 1 at the 201 times; "
+           "the force is then one line of NumPy.",
+           "The contact ends at t_c = pi/omega with the damped frequency omega = "
+           "sqrt(k/m* - eta^2), eta = gamma/(2 m*); the loop must end exactly at delta = 0.",
+           "Plot (delta, k delta + gamma d(delta)/dt) with label 'f' and (delta, k delta) with "
+           "label 'k delta'; no clipping, so the end of the loop lies below zero."),
 )
 
-EXERCISES = [LINEAR_FROM_RESTITUTION, RESTITUTION, HERTZ_PEAK, PLOT_FORCE_OVERLAP]
+# -- 05.predict_damped_limit and 05.unstable_step ----------------------------------------------
+
+def _vv_map(h: float, zeta: float) -> np.ndarray:
+    """One velocity Verlet step on x'' = -x - 2ζ x' (ω0 = 1, Δt = h) as a matrix on the
+    carried state (x, v, a), written out from the method: x' = x + h v + h² a/2, the dashpot
+    at the predictor v + h a, a' = -x' - 2ζ(v + h a), v' = v + h (a + a')/2."""
+    x_row = np.array([1.0, h, 0.5 * h * h])
+    a_row = -x_row - 2.0 * zeta * np.array([0.0, 1.0, h])
+    v_row = np.array([0.0, 1.0, 0.5 * h]) + 0.5 * h * a_row
+    return np.array([x_row, v_row, a_row])
+
+
+def _vv_limit(zeta: float) -> float:
+    """The largest ω0Δt at which no eigenvalue of :func:`_vv_map` exceeds 1 in modulus: the
+    onset where an eigenvalue passes -1, det(G + I) = 0, i.e. h² + 8ζh - 4 = 0 (checked
+    against the eigenvalues on both sides)."""
+    h = 2.0 * (math.sqrt(1.0 + 4.0 * zeta**2) - 2.0 * zeta)
+    inside = np.max(np.abs(np.linalg.eigvals(_vv_map(h * (1 - 1e-6), zeta))))
+    outside = np.max(np.abs(np.linalg.eigvals(_vv_map(h * (1 + 1e-3), zeta))))
+    if not (inside <= 1.0 + 1e-9 and outside > 1.0):  # pragma: no cover - a defect here
+        raise RuntimeError(f"velocity Verlet limit at zeta = {zeta}: rho {inside}, {outside}")
+    return h
+
+
+def _gamma_for(zeta, k, m):
+    return 2.0 * zeta * math.sqrt(k * m)
+
+
+#: (k [N/m], gamma [N s/m], m* [kg]): undamped, the lesson's beads (e = 0.5), a lossy contact
+US_CASES = {"undamped": (1.0e4, 0.0, 1.0e-3),
+            "beads": (5.419e3, 0.07259, 5.236e-6),
+            "lossy": (2.0e5, _gamma_for(0.5912, 2.0e5, 0.5), 0.5),
+            "stiff_beads": (4.0 * 5.419e3, 2.0 * 0.07259, 5.236e-6)}
+US_RTOL = 0.01          # the measured threshold must lie within 1 % of the theory
+
+
+def _us_theory(name):
+    k, gamma, m = US_CASES[name]
+    zeta = gamma / (2.0 * math.sqrt(k * m))
+    w0 = math.sqrt(k / m)
+    return _vv_limit(zeta) / w0, zeta, w0
+
+
+def _us_judge(names):
+    def test(r):
+        for name in names:
+            k, gamma, m = US_CASES[name]
+            got = as_float(r[name], "the largest stable dt")
+            want, zeta, w0 = _us_theory(name)
+            slip = ""
+            if zeta > 0 and _close(got, 2.0 / w0, 0.01):
+                slip = (" (that is the undamped limit omega0 dt = 2: measure with the dashpot "
+                        "in the force; it moves the limit)")
+            elif zeta > 0 and _close(got, 2.0 * (math.sqrt(1 + zeta**2) - zeta) / w0, 0.005):
+                slip = (" (that is the textbook bound of semi-implicit Euler; velocity Verlet "
+                        "evaluates the dashpot at a predicted velocity and has a limit of its "
+                        "own: step velocity Verlet itself)")
+            elif got < 0.5 * want:
+                slip = (" (far inside the limit: is your test for growth too strict? a stable "
+                        "step keeps the amplitude bounded, an unstable one grows without bound)")
+            assert abs(got / want - 1.0) <= US_RTOL, (
+                f"k = {k:g} N/m, gamma = {gamma:.4g} N s/m, m* = {m:g} kg (damping ratio "
+                f"{zeta:.3g}): velocity Verlet's step map has an eigenvalue leaving the unit "
+                f"circle at dt = {want:.6g} s (omega0 dt = {want * w0:.4f}); you measured "
+                f"{got:.6g} s ({(got / want - 1) * 100:+.2f} %, tolerance "
+                f"{US_RTOL * 100:g} %)" + slip)
+    return test
+
+
+def _us_scaling(r):
+    a = as_float(r["beads"], "dt")
+    b = as_float(r["stiff_beads"], "dt")
+    assert abs(b / a - 0.5) <= 0.01, (
+        f"4 k and 2 gamma keep the damping ratio and double omega0: the limit must halve; your "
+        f"dt went {a:.4g} -> {b:.4g} s (x{b / a:.4g})")
+
+
+UNSTABLE_STEP = Exercise(
+    "05.unstable_step",
+    calls={name: Call(*c) for name, c in US_CASES.items()},
+    hidden=["dem_edu.integrate.damped_stability_limit", "dem_edu.integrate.spectral_radius",
+            "dem_edu.integrate.amplification_matrix", "dem_edu.integrate.stability_limit",
+            "dem_edu.integrate.stability_curves",
+            "dem_edu.contact.parameters.linear_time_step",
+            "dem_edu.contact.parameters.hertz_time_step",
+            "dem_edu.contact.collision.collide"],
+    timeout=20.0,
+    checks=[
+        Check("undamped_limit", 1, _us_judge(["undamped"])),
+        Check("damped_limits", 3, _us_judge(["beads", "lossy"])),
+        Check("frequency_scaling", 1, _us_scaling),
+    ],
+    hints=("Hold the contact closed (no separation: a spring-dashpot bond) and step "
+           "m* x'' = -k x - gamma x' with dem_edu.integrate.velocity_verlet_step at a trial dt "
+           "for a thousand steps or so: stable, the amplitude stays bounded; unstable, it grows "
+           "without bound.",
+           "velocity_verlet_step broadcasts: give x, v and a one entry per trial dt and pass "
+           "the array of trial dt; one loop over the steps then tests all of them at once.",
+           "Try dt from 0.2/omega0 to 2.2/omega0 (omega0 = sqrt(k/m*)) in ~800 values for "
+           "~1200 steps, start at x = 1, v = 0, call a step unstable when |x| passes 10, and "
+           "return the last stable dt."),
+)
+
+PREDICT_OPTIONS = ("raises", "lowers", "unchanged")
+
+
+def _predict(r):
+    got = r["answer"]
+    assert isinstance(got, str) and got.strip().lower() in PREDICT_OPTIONS, (
+        f"return one of {PREDICT_OPTIONS} as a string, got {got!r}")
+    # the answer from the theory: the limit with the lesson's dashpot (e = 0.5) against 2
+    h = _vv_limit(_us_theory("beads")[1])
+    truth = "lowers" if h < 2.0 - 1e-9 else ("raises" if h > 2.0 + 1e-9 else "unchanged")
+    assert got.strip().lower() == truth, (
+        f"you predicted {got.strip().lower()!r}; the eigenvalues of velocity Verlet's step say "
+        f"otherwise: measure it in exercise 05.unstable_step and compare")
+
+
+PREDICT_DAMPED_LIMIT = Exercise(
+    "05.predict_damped_limit",
+    calls={"answer": Call()},
+    checks=[Check("prediction", 1, _predict)],
+    hints=("A dashpot removes energy from the physical contact; the question is what it does "
+           "to the numerical method's step.",
+           "Velocity Verlet evaluates the dashpot at a predicted velocity v_n + a_n dt, which "
+           "is not the velocity the step ends with."),
+)
+
+EXERCISES = [LINEAR_FROM_RESTITUTION, RESTITUTION, HERTZ_PEAK, PLOT_FORCE_OVERLAP,
+             PREDICT_DAMPED_LIMIT, UNSTABLE_STEP]

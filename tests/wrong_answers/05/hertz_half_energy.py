@@ -1,5 +1,6 @@
 EXERCISE = "05.hertz_peak"
 FAILS = ["energy_balance"]
+CAUSE = 'integral of K delta\\^\\(3/2\\)'
 
 import numpy as np  # noqa: E402
 

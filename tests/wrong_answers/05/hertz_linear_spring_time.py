@@ -1,5 +1,6 @@
 EXERCISE = "05.hertz_peak"
 FAILS = ["against_ode"]
+CAUSE = 'linear spring with the tangent stiffness'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "05.hertz_peak"
 FAILS = ["energy_balance", "max_force", "against_ode"]
+CAUSE = 'm\\* = m/2'
 
 import numpy as np  # noqa: E402
 

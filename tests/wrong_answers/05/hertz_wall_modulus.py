@@ -1,5 +1,6 @@
 EXERCISE = "05.hertz_peak"
 FAILS = ["energy_balance"]
+CAUSE = 'E\\* = E/\\(2\\(1 - nu\\^2\\)\\)'
 
 import numpy as np  # noqa: E402
 

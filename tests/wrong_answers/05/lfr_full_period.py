@@ -1,5 +1,6 @@
 EXERCISE = "05.linear_from_restitution"
 FAILS = ["contact_time", "elastic_limit"]
+CAUSE = 'half a period, not a full period'
 
 import numpy as np  # noqa: E402
 

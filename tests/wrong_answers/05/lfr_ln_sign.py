@@ -1,5 +1,6 @@
 EXERCISE = "05.linear_from_restitution"
 FAILS = ["restitution"]
+CAUSE = 'sign of ln e'
 
 import numpy as np  # noqa: E402
 

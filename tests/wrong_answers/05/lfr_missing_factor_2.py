@@ -1,5 +1,6 @@
 EXERCISE = "05.linear_from_restitution"
 FAILS = ["restitution"]
+CAUSE = 'factor 2'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "05.linear_from_restitution"
 FAILS = ["contact_time"]
+CAUSE = 'eta\\^2 term is missing'
 
 import numpy as np  # noqa: E402
 

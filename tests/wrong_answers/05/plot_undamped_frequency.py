@@ -1,5 +1,6 @@
 EXERCISE = "05.plot_force_overlap"
 FAILS = ["loop_data", "end_pull"]
+CAUSE = 'undamped frequency'
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402

@@ -1,5 +1,6 @@
 EXERCISE = "05.restitution"
 FAILS = ["against_ode"]
+CAUSE = 'factor 1/2'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "05.restitution"
 FAILS = ["against_ode"]
+CAUSE = 'e squared: the contact lasts half a period'
 
 import numpy as np  # noqa: E402
 

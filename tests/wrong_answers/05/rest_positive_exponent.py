@@ -1,5 +1,6 @@
 EXERCISE = "05.restitution"
 FAILS = ["against_ode", "bounds"]
+CAUSE = "1/e: the exponent's sign"
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "05.restitution"
 FAILS = ["against_ode"]
+CAUSE = 'undamped frequency'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "06.delta0"
 FAILS = ["through_peak", "inside_range"]
+CAUSE = 'upside down'
 
 
 def delta0(delta_max, k1, k2):

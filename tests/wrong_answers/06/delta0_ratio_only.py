@@ -1,5 +1,6 @@
 EXERCISE = "06.delta0"
 FAILS = ["through_peak", "elastic_limit"]
+CAUSE = 'delta_max - delta0'
 
 
 def delta0(delta_max, k1, k2):

@@ -1,5 +1,6 @@
 EXERCISE = "06.dissipated_energy"
 FAILS = ["triangle_loop", "elastic_path"]
+CAUSE = '\\|d delta\\|'
 
 import numpy as np  # noqa: E402
 

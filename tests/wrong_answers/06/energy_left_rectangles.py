@@ -1,5 +1,6 @@
 EXERCISE = "06.dissipated_energy"
 FAILS = ["triangle_loop"]
+CAUSE = 'rectangles'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "06.hysteretic_force"
 FAILS = ["unloading_branch", "zero_at_delta0"]
+CAUSE = 'delta0 must lie between'
 
 import numpy as np  # noqa: E402
 

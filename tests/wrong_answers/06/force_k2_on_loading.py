@@ -1,5 +1,6 @@
 EXERCISE = "06.hysteretic_force"
 FAILS = ["loading_branch", "force_range"]
+CAUSE = 'beyond delta_max you stay on the k2 line'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "06.hysteretic_force"
 FAILS = ["attractive_limit"]
+CAUSE = 'the contact pulls'
 
 import numpy as np  # noqa: E402
 

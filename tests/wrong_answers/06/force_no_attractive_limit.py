@@ -1,5 +1,6 @@
 EXERCISE = "06.hysteretic_force"
 FAILS = ["attractive_limit", "force_range"]
+CAUSE = 'continued below the attractive limit'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "06.plot_loop"
 FAILS = ["loop_line", "limit_lines", "axis_labels"]
+CAUSE = 'swapped'
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
