@@ -38,7 +38,6 @@ from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
 from importlib import resources
 
 import numpy as np
-from scipy import special
 
 from dem_edu import integrate as _integrate
 from dem_edu.errors import require_choice, require_int, require_positive, require_range
@@ -430,6 +429,7 @@ def exact_period(theta0: float = SEED_THETA0, g: float = SEED_G, L: float = SEED
     parameter m = k²).  theta0 [rad] in (-π, π); T → 2π sqrt(L/g) as θ0 → 0.
     """
     theta0, g, L = _check_pendulum(theta0, g, L)
+    from scipy import special  # lazily: scipy costs ~1 s to import
     return 4.0 * math.sqrt(L / g) * float(special.ellipk(math.sin(theta0 / 2.0) ** 2))
 
 
@@ -463,6 +463,7 @@ def exact_solution(t, theta0: float = SEED_THETA0, g: float = SEED_G,
     omega0 = math.sqrt(g / L)
     k = math.sin(theta0 / 2.0)
     m = k * k
+    from scipy import special  # lazily: scipy costs ~1 s to import
     K = float(special.ellipk(m))
     sn, cn, _, _ = special.ellipj(K - omega0 * t, m)
     theta = 2.0 * np.arcsin(np.clip(k * sn, -1.0, 1.0))

@@ -95,7 +95,6 @@ from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
-from scipy.special import beta as beta_function
 
 from dem_edu.contact.types import NormalForce
 from dem_edu.errors import require_choice, require_int, require_parameter
@@ -129,7 +128,7 @@ CLIP_CHOICES = ("none", "attractive")
 STEPS_PER_CONTACT = 50.0
 
 #: I = ∫_0^1 (1 - x^{5/2})^{-1/2} dx = (2/5) B(2/5, 1/2): Hertz t_c = 2 I δ_max / v.
-HERTZ_TIME_CONSTANT = 0.4 * float(beta_function(0.4, 0.5))
+HERTZ_TIME_CONSTANT = 0.4 * math.gamma(0.4) * math.gamma(0.5) / math.gamma(0.9)  # 0.4 B(2/5, 1/2)
 
 
 def _nonnegative(name: str, value):

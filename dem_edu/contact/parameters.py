@@ -76,8 +76,6 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy.integrate import solve_ivp
-from scipy.optimize import brentq
 
 from dem_edu.contact.normal import (
     CLIP_CHOICES,
@@ -295,6 +293,7 @@ def _ratio_from_restitution(e: float, clip: str) -> float:
     L = -math.log(e)
     if clip == "none" or L == 0.0:
         return L / math.pi
+    from scipy.optimize import brentq  # lazily: scipy costs ~1 s to import
     return brentq(lambda r: r * contact_phase(r, clip)[0] - L, 0.0, L / (2.0 - L) + 1.0, xtol=1e-15,
                   rtol=1e-15)
 
@@ -605,6 +604,7 @@ def _scaled_hertz_collision(alpha: float, clip: str) -> tuple[float, float]:
         return y[0]
 
     leave.terminal, leave.direction = True, -1.0
+    from scipy.integrate import solve_ivp  # lazily: scipy costs ~1 s to import
     sol = solve_ivp(rhs, (s, 200.0), [s, 1.0 - 0.8 * alpha * s**1.25], method="DOP853",
                     events=leave, rtol=1e-10, atol=1e-13)
     if sol.t_events[0].size == 0:
@@ -649,6 +649,7 @@ def hertz_alpha_from_restitution(e: float, clip: str = "none") -> float:
     if e <= e_low:
         raise ValueError(f"e = {e!r} is not allowed for the Hertz law with clip={clip!r}: it "
                          f"must lie in ({e_low:.4g}, 1]")
+    from scipy.optimize import brentq  # lazily: scipy costs ~1 s to import
     return float(brentq(lambda a: _hertz_e(a, clip) - e, 0.0, _ALPHA_MAX, xtol=1e-12,
                         rtol=1e-12))
 
