@@ -15,7 +15,12 @@ copied from the reference solutions and never obtained by calling ``dem_edu.inte
   R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24;
 * energy E = v^2/2 + omega0^2 x^2/2: forward Euler multiplies it by exactly 1 + h^2 per step;
   velocity Verlet conserves E~ = v^2/2 + (1 - h^2/4) omega0^2 x^2/2 (G^T diag(1 - h^2/4, 1) G
-  = diag(1 - h^2/4, 1)), so from x_0 = 1, v_0 = 0: E_n/E_0 = 1 - (h^2/4) sin^2(n theta).
+  = diag(1 - h^2/4, 1)), so from x_0 = 1, v_0 = 0: E_n/E_0 = 1 - (h^2/4) sin^2(n theta);
+* the prediction on RK4's energy: its one-step factor on the energy is |R(ih)|^2 =
+  1 - h^6/72 + h^8/576, below 1 for 0 < h < 2 sqrt 2, so it decays;
+* the "break it" limits, measured by the student from runs: the symplectic methods' trace
+  2 - h^2 leaves [-2, 2] at h = 2; RK4's |R(ih)|^2 = 1 where h^6/72 = h^8/576, h = 2 sqrt 2.
+  A measured limit must agree within :data:`LIMIT_RTOL`.
 """
 
 from __future__ import annotations
@@ -50,11 +55,14 @@ def _sie_step(r, name):
 def _sie_kick(r):
     for name in ("lesson", "mixed", "large_dt", "at_rest"):
         x, v, a, dt = r.calls[name].args
-        _, v_new = _sie_step(r, name)
+        x_new, v_new = _sie_step(r, name)
         expected = v + a * dt
+        swapped = ""
+        if math.isclose(x_new, expected, rel_tol=1e-12, abs_tol=1e-12):
+            swapped = " (your first value is the new velocity: x_new and v_new are swapped)"
         assert math.isclose(v_new, expected, rel_tol=1e-12, abs_tol=1e-12), (
             f"with v = {v}, a = {a}, dt = {dt}: v_new = {v_new:.6g}, but v + a dt = "
-            f"{expected:.6g}")
+            f"{expected:.6g}{swapped}")
 
 
 def _sie_drift(r):
@@ -99,6 +107,11 @@ SEMI_IMPLICIT = Exercise(
         Check("symplectic_area", 2, _sie_area,
               "update v first, then x with the new v"),
     ],
+    hints=("Forward Euler moves x with the velocity at the start of the step. Semi-implicit "
+           "Euler differs in one place only: which velocity moves the position.",
+           "First the velocity takes the whole step's kick from a; then the position moves with "
+           "the velocity you just computed.",
+           "v_new = v + a*dt; x_new = x + v_new*dt; return (x_new, v_new)."),
 )
 
 # -- 04.velocity_verlet_oscillator ----------------------------------------------------------------
@@ -128,6 +141,51 @@ def _vv_discrete(x0, v0, omega0, dt, n):
     return x0 * np.cos(k * theta) + (v0 * dt / math.sin(theta)) * np.sin(k * theta)
 
 
+def _vv_candidates(x0, v0, omega0, dt, n):
+    """Positions of the usual slips, by their own recursions, to name a failure's cause."""
+    def run(kind):
+        x = np.empty(n + 1)
+        x[0], v = x0, v0
+        for k in range(n):
+            a = -omega0**2 * x[k]
+            if kind == "sie":
+                v = v + a * dt
+                x[k + 1] = x[k] + v * dt
+                continue
+            x[k + 1] = x[k] + v * dt + (1.0 if kind == "full_drift" else 0.5) * a * dt**2
+            a_new = -omega0**2 * x[k + 1]
+            v = v + (a * dt if kind == "old_kick" else 0.5 * (a + a_new) * dt)
+        return x
+    return {
+        "old_kick": (run("old_kick"), "the velocity was kicked with the old acceleration only "
+                     "(v + a_n dt): velocity Verlet's second half kick uses the acceleration "
+                     "at the new position"),
+        "full_drift": (run("full_drift"), "the drift took a_n dt^2 instead of a_n dt^2/2: the "
+                       "position moves with the half-kicked velocity v_n + a_n dt/2"),
+        "sie": (run("sie"), "these are semi-implicit Euler's positions (a whole kick, then the "
+                "drift): velocity Verlet splits the kick in two halves around the drift"),
+    }
+
+
+def _vv_cause(x, x0, v0, omega0, dt, n) -> str:
+    with np.errstate(all="ignore"):
+        for want, cause in _vv_candidates(x0, v0, omega0, dt, n).values():
+            scale = max(1.0, float(np.max(np.abs(want))))
+            if x.shape == want.shape and np.all(np.abs(x - want) <= 1e-9 * scale):
+                return f"; {cause}"
+    return ""
+
+
+def _vv_lesson_cause(r) -> str:
+    """The cause named from the long call "lesson" (a one-step call cannot tell the slips
+    apart), or nothing when that call did not return positions."""
+    try:
+        x, x0, v0, omega0, dt, n = _vv_positions(r, "lesson")
+    except Exception:  # noqa: BLE001 - no cause to name; the check reports its own failure
+        return ""
+    return _vv_cause(x, x0, v0, omega0, dt, n)
+
+
 def _vv_shape(r):
     for name in ("lesson", "one_step", "coarse"):
         x, x0, *_ = _vv_positions(r, name)
@@ -141,7 +199,7 @@ def _vv_exact_discrete(r):
         if not abs(x[1] - expected[1]) <= 1e-12 * (1 + abs(expected[1])):
             raise AssertionError(
                 f"first step of call {name!r}: x_1 = {x[1]:.10g}, expected x0 + v0 dt - "
-                f"omega0^2 x0 dt^2/2 = {expected[1]:.10g}")
+                f"omega0^2 x0 dt^2/2 = {expected[1]:.10g}" + _vv_lesson_cause(r))
         scale = max(1.0, float(np.max(np.abs(expected))))
         bad = np.flatnonzero(~(np.abs(x - expected) <= 1e-8 * scale))      # NaN is bad
         if bad.size:
@@ -149,7 +207,7 @@ def _vv_exact_discrete(r):
             raise AssertionError(
                 f"call {name!r} (omega0 dt = {omega0 * dt:.3g}): x_{j} = {x[j]:.10g}, but "
                 f"velocity Verlet's positions obey x_(n+1) - 2 x_n + x_(n-1) = -(omega0 dt)^2 "
-                f"x_n, i.e. x_{j} = {expected[j]:.10g}")
+                f"x_n, i.e. x_{j} = {expected[j]:.10g}" + _vv_lesson_cause(r))
 
 
 def _vv_second_order(r):
@@ -161,9 +219,10 @@ def _vv_second_order(r):
         errors.append(float(np.max(np.abs(x - exact))))
         dts.append(dt)
     p = observed_order(dts, errors)
+    x, x0, v0, omega0, dt, n = _vv_positions(r, f"conv_{VV_N[0]}")
     assert 1.8 < p < 2.2, (
         f"max |x_n - x(t_n)| over {VV_T} s falls with observed order {p:.2f} as dt halves, "
-        f"expected 2")
+        f"expected 2" + _vv_cause(x, x0, v0, omega0, dt, n))
 
 
 def _vv_bounded(r):
@@ -175,7 +234,7 @@ def _vv_bounded(r):
     assert 0.99 < ratio < 1.01, (
         f"over {n} steps at omega0 dt = {omega0 * dt:g} the swing's amplitude changed by a "
         f"factor {ratio:.4g} (initial amplitude {amplitude:.3g} m); velocity Verlet keeps the "
-        f"energy bounded, with no drift")
+        f"energy bounded, with no drift" + _vv_cause(x, x0, v0, omega0, dt, n))
 
 
 VELOCITY_VERLET = Exercise(
@@ -189,12 +248,16 @@ VELOCITY_VERLET = Exercise(
               "return the n_steps + 1 positions x_0..x_N, starting with x0"),
         Check("exact_discrete_solution", 3, _vv_exact_discrete,
               "x_(n+1) = x_n + v_n dt + a_n dt^2/2, then v_(n+1) = v_n + (a_n + a_(n+1)) dt/2"),
-        Check("second_order", 2, _vv_second_order,
-              "velocity Verlet is second order: is the velocity update the average of the old "
-              "and new accelerations?"),
-        Check("no_energy_drift", 1, _vv_bounded,
-              "is the new acceleration computed from the new position?"),
+        Check("second_order", 2, _vv_second_order, "velocity Verlet is second order"),
+        Check("no_energy_drift", 1, _vv_bounded),
     ],
+    hints=("Velocity Verlet is leapfrog with whole-step velocities: split leapfrog's kick "
+           "a_n dt into two half kicks, one before the drift (old acceleration) and one after "
+           "it (new acceleration).",
+           "Half kick v + a_n dt/2, drift x + (that velocity) dt, new acceleration "
+           "-omega0**2 x_new, second half kick with it. Loop over time steps only.",
+           "x_new = x + v*dt + 0.5*a*dt**2; a_new = -omega0**2*x_new; "
+           "v = v + 0.5*(a + a_new)*dt; a = a_new."),
 )
 
 # -- 04.amplification_radius -----------------------------------------------------------------------
@@ -292,6 +355,14 @@ AMPLIFICATION = Exercise(
         Check("unknown_method", 1, _ar_unknown,
               "raise ValueError naming the method and the allowed names"),
     ],
+    hints=("Take one step of the method from the state (x, v/omega0) = (1, 0) and from (0, 1) "
+           "with omega0 = 1 and dt = h: the two results are the columns of G. Then "
+           "rho = max(abs(np.linalg.eigvals(G))).",
+           "Forward Euler: G = [[1, h], [-h, 1]]. Semi-implicit Euler and leapfrog (state "
+           "(x_n, v_(n-1/2))): the new v feeds the new x, which puts 1 - h^2 in a corner. "
+           "Velocity Verlet: section 4.",
+           "RK4 on y' = J y with J = [[0, 1], [-1, 0]]: G = I + Z + Z@Z/2 + Z@Z@Z/6 + "
+           "Z@Z@Z@Z/24 with Z = h J. Anything else: raise ValueError."),
 )
 
 # -- 04.plot_energy (plotted) --------------------------------------------------------------------
@@ -345,10 +416,14 @@ def _pe_forward_euler(r):
             f"(divide by the initial energy, E = v^2/2 + omega0^2 x^2/2)")
         rel = np.abs(y / expected - 1.0)
         j = int(np.argmax(rel))
+        swapped = ""
+        if np.all(y <= 1.0 + 1e-9) and np.all(y >= 1.0 - h * h / 4.0 - 1e-9):
+            swapped = (" (this line stays in velocity Verlet's band [1 - h^2/4, 1]: are the two "
+                       "labels swapped?)")
         assert rel[j] < 1e-9, (
             f"omega0 = {omega0}, dt = {dt}: forward Euler's E_{j}/E_0 = {y[j]:.8g}, but its "
             f"energy grows by exactly 1 + (omega0 dt)^2 per step: (1 + {h * h:.4g})^{j} = "
-            f"{expected[j]:.8g}")
+            f"{expected[j]:.8g}{swapped}")
 
 
 def _pe_velocity_verlet(r):
@@ -357,10 +432,15 @@ def _pe_velocity_verlet(r):
         y = _pe_line_y(r, name, VV_LABEL)
         h = omega0 * dt
         floor = 1.0 - h * h / 4.0
+        growth = (1.0 + h * h) ** np.arange(n + 1)
+        swapped = ""
+        if np.all(np.abs(y / growth - 1.0) < 1e-9):
+            swapped = " (this line grows by 1 + h^2 per step like forward Euler: are the two " \
+                      "labels swapped?)"
         assert np.all(y > floor - 1e-9) and np.all(y < 1.0 + 1e-9), (
             f"omega0 dt = {h:.3g}: velocity Verlet's E/E0 spans {y.min():.6g}..{y.max():.6g}; "
             f"it conserves v^2/2 + (1 - h^2/4) omega0^2 x^2/2, so from x0 = 1, v0 = 0 it must "
-            f"stay in [1 - h^2/4, 1] = [{floor:.6g}, 1]")
+            f"stay in [1 - h^2/4, 1] = [{floor:.6g}, 1]{swapped}")
         theta = math.acos(1.0 - h * h / 2.0)
         expected = 1.0 - (h * h / 4.0) * np.sin(np.arange(n + 1) * theta) ** 2
         worst = float(np.max(np.abs(y - expected)))
@@ -388,6 +468,115 @@ PLOT_ENERGY = Exercise(
               "velocity Verlet: x_(n+1) = x_n + v_n dt + a_n dt^2/2, v_(n+1) = v_n + "
               "(a_n + a_(n+1)) dt/2, E relative to E_0"),
     ],
+    hints=("Run each method from x0 = 1, v0 = 0, store x and v at every step, then compute "
+           "E = v**2/2 + omega0**2*x**2/2 and divide by its first value.",
+           "Forward Euler updates x and v both from the old values; velocity Verlet as in "
+           "04.velocity_verlet_oscillator. The time axis is t = dt*np.arange(n_steps + 1).",
+           'ax.plot(t, E/E[0], label="forward Euler") and the same for "velocity Verlet"; '
+           'ax.set_xlabel("t [s]"), ax.set_ylabel("E / E0").'),
 )
 
-EXERCISES = [SEMI_IMPLICIT, VELOCITY_VERLET, AMPLIFICATION, PLOT_ENERGY]
+# -- 04.predict_rk4_energy (a prediction, asked before the energy figure) ------------------------
+
+ENERGY_CHOICES = ("grows", "constant", "decays")
+PREDICT_H = 0.1                      # the lesson's energy figure: omega0 dt = 0.1
+
+
+def _rk4_energy_factor(h: float) -> float:
+    """|R(ih)|^2: RK4's factor on v^2 + omega0^2 x^2 per step, R the Taylor polynomial."""
+    z = 1j * h
+    return abs(1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24) ** 2
+
+
+def _predict_rk4(r):
+    got = r["predict"]
+    assert isinstance(got, str) and got.strip().lower() in ENERGY_CHOICES, (
+        f"predict_rk4_energy() returned {got!r}; answer one of {ENERGY_CHOICES}")
+    factor = _rk4_energy_factor(PREDICT_H)
+    want = "grows" if factor > 1 + 1e-15 else "decays" if factor < 1 - 1e-15 else "constant"
+    if got.strip().lower() == want:
+        return None
+    return (f"at omega0 dt = {PREDICT_H} RK4's energy {want}: each step multiplies it by "
+            f"|R(ih)|^2 = 1 - {1 - factor:.3g}, a little below 1 (a high order makes the error "
+            f"per step small, not zero, and RK4 is not symplectic: its error does not average "
+            f"out, it accumulates as a slow loss)")
+
+
+PREDICT_RK4 = Exercise(
+    "04.predict_rk4_energy",
+    calls={"predict": Call()},
+    checks=[Check("rk4_energy_trend", 1, _predict_rk4)],
+    hints=("Forward Euler's energy factor per step is 1 + h^2 > 1. RK4's factor is |R(ih)|^2 "
+           "with R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24, the Taylor polynomial of e^z.",
+           "|e^(ih)| = 1 exactly; the polynomial stops at z^4, and the first term it misses "
+           "decides the sign of |R(ih)|^2 - 1. Work it out for small h."),
+)
+
+# -- 04.stability_limit (break it yourself) -------------------------------------------------------
+
+LIMIT_METHODS = ("leapfrog", "semi_implicit_euler", "rk4")
+LIMIT_RTOL = 0.01                    # [-] relative accuracy asked of the measured limit
+
+
+def _symplectic_limit() -> float:
+    """tr G = 2 - h^2, det G = 1: the eigenvalues leave the unit circle when |tr G| > 2."""
+    return math.sqrt(4.0)
+
+
+def _rk4_limit() -> float:
+    """|R(ih)|^2 = 1 - h^6/72 + h^8/576 = 1 at h > 0 where h^2 = 576/72."""
+    return math.sqrt(576.0 / 72.0)
+
+
+def _limit_for(r, method: str, want: float) -> None:
+    got = as_float(r[method], f"your stability limit of {method}")
+    if abs(got - want) <= LIMIT_RTOL * want:
+        return
+    if got < want:
+        cause = ("below the limit the runs stay bounded: your test calls a bounded run "
+                 "growing (near the limit a stable oscillation can swing well past x0; compare "
+                 "the amplitude late in a run with the amplitude earlier in the same run)")
+    else:
+        cause = ("just above the limit the growth per step is close to 1: your runs are too "
+                 "short, or your growth test too lax, to see it")
+    if method == "rk4" and abs(got - _symplectic_limit()) <= LIMIT_RTOL * want:
+        cause = "2 is the limit of the once-per-step methods; RK4's own stays bounded further"
+    raise AssertionError(
+        f"{method}: you found growth from omega0 dt = {got:.5g}; theory puts its limit at "
+        f"{want:.5g} (within {LIMIT_RTOL:.0%}): {cause}")
+
+
+def _limit_symplectic(r):
+    for method in ("leapfrog", "semi_implicit_euler"):
+        _limit_for(r, method, _symplectic_limit())
+
+
+def _limit_rk4(r):
+    _limit_for(r, "rk4", _rk4_limit())
+
+
+STABILITY_LIMIT = Exercise(
+    "04.stability_limit",
+    calls={m: Call(m) for m in LIMIT_METHODS},
+    hidden=["dem_edu.integrate.integrate",
+            "dem_edu.integrate.stability_limit", "dem_edu.integrate.spectral_radius",
+            "dem_edu.integrate.amplification_matrix", "dem_edu.integrate.stability_curves",
+            "dem_edu.integrate.damped_stability_limit", "dem_edu.integrate.STABILITY_LIMITS"],
+    timeout=20.0,
+    checks=[
+        Check("symplectic_limit", 2, _limit_symplectic),
+        Check("rk4_limit", 2, _limit_rk4),
+    ],
+    hints=("Decide 'grows' from a run, not from |x| going past x0 (near its limit a stable "
+           "semi-implicit Euler run swings well beyond its start): compare max|x| over the "
+           "second half of a run with max|x| over the first half.",
+           "Run step = ig.step_function(method) a thousand times on a(x, v, t) = -x from "
+           "x = 1, v = 0 with dt = h (omega0 = 1), and bisect h in [0, 4]: bounded below the "
+           "limit, growing above. A run that overflows (inf or NaN) grew.",
+           "In the loop: x, v, a = step(x, v, a, accel, 0.0, h); amp[k] = abs(x). Then grows = "
+           "amp[n//2:].max() > 2*amp[:n//2].max(); while hi - lo > 1e-5: mid = (lo + hi)/2; "
+           "lo, hi = (lo, mid) if grows(mid) else (mid, hi); return hi."),
+)
+
+EXERCISES = [SEMI_IMPLICIT, VELOCITY_VERLET, AMPLIFICATION, PLOT_ENERGY, PREDICT_RK4,
+             STABILITY_LIMIT]

@@ -1,5 +1,6 @@
 EXERCISE = "03.alpha"
 FAILS = ["seed_six_cases", "general_inputs", "scaling"]
+CAUSE = {"scaling": r"upside down"}
 
 
 def alpha(kappa, dt, dx):

@@ -1,5 +1,6 @@
 EXERCISE = "03.alpha"
 FAILS = ["general_inputs", "scaling"]
+CAUSE = {"scaling": r"is dx squared, in the denominator"}
 
 
 def alpha(kappa, dt, dx):

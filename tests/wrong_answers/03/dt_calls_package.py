@@ -1,5 +1,6 @@
 EXERCISE = "03.largest_stable_dt"
 FAILS = ["seed_marginal", "alpha_is_half", "scaling"]
+CAUSE = r"expected a finite number"
 
 
 def largest_stable_dt(kappa, dx):

@@ -1,5 +1,6 @@
 EXERCISE = "03.largest_stable_dt"
 FAILS = ["seed_marginal", "alpha_is_half"]
+CAUSE = {"alpha_is_half": r"2-D five-point scheme"}
 
 
 def largest_stable_dt(kappa, dx):

@@ -1,5 +1,6 @@
 EXERCISE = "03.ftcs_step"
 FAILS = ["seed_table", "sine_mode_factor", "dirichlet_ends", "heat_balance"]
+CAUSE = r"NaN or inf"
 
 import numpy as np  # noqa: E402
 

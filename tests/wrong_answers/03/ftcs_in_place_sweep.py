@@ -1,5 +1,6 @@
 EXERCISE = "03.ftcs_step"
 FAILS = ["seed_table", "sine_mode_factor", "heat_balance"]
+CAUSE = {"vectorised": r"not vectorised", "inputs_unchanged": r"changed its input argument 'T'"}
 
 import numpy as np  # noqa: E402
 

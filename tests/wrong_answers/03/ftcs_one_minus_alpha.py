@@ -1,5 +1,6 @@
 EXERCISE = "03.ftcs_step"
 FAILS = ["seed_table", "sine_mode_factor", "heat_balance"]
+CAUSE = {"sine_mode_factor": r"weights .* must sum to 1"}
 
 import numpy as np  # noqa: E402
 

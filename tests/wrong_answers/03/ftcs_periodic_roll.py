@@ -1,5 +1,6 @@
 EXERCISE = "03.ftcs_step"
 FAILS = ["dirichlet_ends", "sine_mode_factor"]
+CAUSE = {"dirichlet_ends": r"no np\.roll", "sine_mode_factor": r"end values changed"}
 
 import numpy as np  # noqa: E402
 

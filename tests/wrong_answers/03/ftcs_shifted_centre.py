@@ -1,5 +1,6 @@
 EXERCISE = "03.ftcs_step"
 FAILS = ["seed_table", "sine_mode_factor"]
+CAUSE = {"sine_mode_factor": r"T\[k-1\], T\[k\], T\[k\+1\] of the same k"}
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "03.ftcs_step"
 FAILS = ["seed_table", "sine_mode_factor"]
+CAUSE = {"sine_mode_factor": r"wrong sign", "heat_balance": r"wrong sign"}
 
 import numpy as np  # noqa: E402
 

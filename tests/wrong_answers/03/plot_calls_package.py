@@ -1,5 +1,6 @@
 EXERCISE = "03.plot_profiles"
 FAILS = ["line_per_level", "profiles_data", "axis_labels", "linear_axes"]
+CAUSE = r"0 axes"
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402

@@ -1,5 +1,6 @@
 EXERCISE = "03.plot_profiles"
 FAILS = ["profiles_data"]
+CAUSE = {"profiles_data": r"column T\[:, 7\] \(a row is one time level\)"}
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402

@@ -1,5 +1,6 @@
 EXERCISE = "03.plot_profiles"
 FAILS = ["line_per_level"]
+CAUSE = {"line_per_level": r"expected \['n = 7', 'n = 2', 'n = 0'\]"}
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402

@@ -1,5 +1,6 @@
 EXERCISE = "03.plot_profiles"
 FAILS = ["axis_labels"]
+CAUSE = {"axis_labels": r"position on x, temperature on y"}
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402

@@ -1,5 +1,6 @@
 EXERCISE = "03.plot_profiles"
 FAILS = ["linear_axes"]
+CAUSE = {"linear_axes": r"log in y"}
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402

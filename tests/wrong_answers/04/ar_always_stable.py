@@ -3,6 +3,7 @@ import math
 
 EXERCISE = "04.amplification_radius"
 FAILS = ["symplectic_beyond_limit"]
+CAUSE = {"symplectic_beyond_limit": r"modulus of the larger real eigenvalue"}
 
 
 def amplification_radius(method, omega0_dt):

@@ -8,6 +8,7 @@ from dem_edu import integrate as ig
 EXERCISE = "04.amplification_radius"
 FAILS = ["forward_euler", "symplectic_stable", "symplectic_beyond_limit", "rk4",
          "unknown_method"]
+CAUSE = r"expected a finite number"
 
 
 def amplification_radius(method, omega0_dt):

@@ -3,6 +3,7 @@ import numpy as np
 
 EXERCISE = "04.amplification_radius"
 FAILS = ["forward_euler"]
+CAUSE = {"forward_euler": r"modulus sqrt\(1 \+ h\^2\)"}
 
 
 def amplification_radius(method, omega0_dt):

@@ -3,6 +3,7 @@ import numpy as np
 
 EXERCISE = "04.amplification_radius"
 FAILS = ["unknown_method"]
+CAUSE = {"unknown_method": r"must raise ValueError"}
 
 
 def amplification_radius(method, omega0_dt):

@@ -3,6 +3,7 @@ import math
 
 EXERCISE = "04.amplification_radius"
 FAILS = ["rk4"]
+CAUSE = {"rk4": r"R\(z\) = 1 \+ z \+ z\^2/2"}
 
 
 def amplification_radius(method, omega0_dt):

@@ -3,6 +3,7 @@ import numpy as np
 
 EXERCISE = "04.amplification_radius"
 FAILS = ["symplectic_stable", "symplectic_beyond_limit"]
+CAUSE = {"symplectic_stable": r"det G = 1"}
 
 
 def amplification_radius(method, omega0_dt):

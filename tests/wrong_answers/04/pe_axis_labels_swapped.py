@@ -4,6 +4,7 @@ from matplotlib.figure import Figure
 
 EXERCISE = "04.plot_energy"
 FAILS = ["axis_labels"]
+CAUSE = {"axis_labels": r"should name the time t"}
 
 
 def plot_energy(omega0, dt, n_steps):

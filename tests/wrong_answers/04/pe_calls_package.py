@@ -9,6 +9,7 @@ from dem_edu.integrate import energy_history
 
 EXERCISE = "04.plot_energy"
 FAILS = ["lines_and_time", "axis_labels", "forward_euler_growth", "velocity_verlet_bounded"]
+CAUSE = r"0 lines"
 
 
 def plot_energy(omega0, dt, n_steps):

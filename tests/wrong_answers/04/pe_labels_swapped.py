@@ -4,6 +4,7 @@ from matplotlib.figure import Figure
 
 EXERCISE = "04.plot_energy"
 FAILS = ["forward_euler_growth", "velocity_verlet_bounded"]
+CAUSE = {"forward_euler_growth": r"labels swapped", "velocity_verlet_bounded": r"labels swapped"}
 
 
 def plot_energy(omega0, dt, n_steps):

@@ -4,6 +4,7 @@ from matplotlib.figure import Figure
 
 EXERCISE = "04.plot_energy"
 FAILS = ["forward_euler_growth", "velocity_verlet_bounded"]
+CAUSE = {"forward_euler_growth": r"divide by the initial energy"}
 
 
 def plot_energy(omega0, dt, n_steps):

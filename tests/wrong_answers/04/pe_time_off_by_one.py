@@ -4,6 +4,7 @@ from matplotlib.figure import Figure
 
 EXERCISE = "04.plot_energy"
 FAILS = ["lines_and_time"]
+CAUSE = {"lines_and_time": r"off t_n = n dt"}
 
 
 def plot_energy(omega0, dt, n_steps):

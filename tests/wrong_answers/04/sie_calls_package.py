@@ -9,6 +9,7 @@ from dem_edu import integrate as ig
 
 EXERCISE = "04.semi_implicit_euler_step"
 FAILS = ["velocity_kick", "position_uses_new_velocity", "symplectic_area"]
+CAUSE = r"expected a finite number"
 
 
 def semi_implicit_euler_step(x, v, a, dt):

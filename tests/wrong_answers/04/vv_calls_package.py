@@ -9,6 +9,7 @@ from dem_edu import integrate as ig
 
 EXERCISE = "04.velocity_verlet_oscillator"
 FAILS = ["shape_and_start", "exact_discrete_solution", "second_order", "no_energy_drift"]
+CAUSE = r"NaN or inf"
 
 
 def velocity_verlet_oscillator(x0, v0, omega0, dt, n_steps):

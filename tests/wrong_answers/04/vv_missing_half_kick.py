@@ -3,6 +3,7 @@ import numpy as np
 
 EXERCISE = "04.velocity_verlet_oscillator"
 FAILS = ["exact_discrete_solution", "second_order", "no_energy_drift"]
+CAUSE = {"exact_discrete_solution": r"kicked with the old acceleration only"}
 
 
 def velocity_verlet_oscillator(x0, v0, omega0, dt, n_steps):

@@ -3,6 +3,7 @@ import numpy as np
 
 EXERCISE = "04.velocity_verlet_oscillator"
 FAILS = ["exact_discrete_solution", "second_order"]
+CAUSE = {"exact_discrete_solution": r"a_n dt\^2 instead of a_n dt\^2/2"}
 
 
 def velocity_verlet_oscillator(x0, v0, omega0, dt, n_steps):

@@ -3,6 +3,7 @@ import numpy as np
 
 EXERCISE = "04.velocity_verlet_oscillator"
 FAILS = ["shape_and_start", "exact_discrete_solution", "second_order", "no_energy_drift"]
+CAUSE = {"shape_and_start": r"shape \(200,\), expected \(201,\)"}
 
 
 def velocity_verlet_oscillator(x0, v0, omega0, dt, n_steps):

@@ -3,6 +3,7 @@ import numpy as np
 
 EXERCISE = "04.velocity_verlet_oscillator"
 FAILS = ["exact_discrete_solution", "second_order"]
+CAUSE = {"exact_discrete_solution": r"semi-implicit Euler's positions"}
 
 
 def velocity_verlet_oscillator(x0, v0, omega0, dt, n_steps):

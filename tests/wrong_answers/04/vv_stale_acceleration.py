@@ -3,6 +3,8 @@ import numpy as np
 
 EXERCISE = "04.velocity_verlet_oscillator"
 FAILS = ["exact_discrete_solution", "second_order"]
+CAUSE = {"exact_discrete_solution": r"kicked with the old acceleration only",
+         "no_energy_drift": r"old acceleration only"}
 
 
 def velocity_verlet_oscillator(x0, v0, omega0, dt, n_steps):
