@@ -80,7 +80,6 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy.optimize import brentq
 
 from dem_edu.errors import (
     SimulationDiverged,
@@ -406,6 +405,7 @@ def _damped_limit(method: str, zeta: float) -> float:
     def excess(h: float) -> float:
         return float(_spectral_radii(method, np.array([h]), zeta)[0]) - 1.0 - tol
 
+    from scipy.optimize import brentq  # lazily: scipy costs ~1 s to import
     return float(brentq(excess, lo, hi, xtol=1e-15, rtol=4.0 * np.finfo(float).eps,
                         maxiter=200))
 
