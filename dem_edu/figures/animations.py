@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.animation import FuncAnimation, PillowWriter
 from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.ticker import MaxNLocator
 
 from dem_edu import heat, pendulum
 from dem_edu.contact.demos import stick_slip
@@ -260,8 +261,10 @@ def stick_slip_animation(v: float = 0.0107, load: float = 1.0, k_t: float = 2.0e
     [ms]. Lines "block", "spring", "driver" and "|f_t|"."""
     d = stick_slip_frames(v, load, k_t, mu_s, mu_d, dt, n_steps)
     um = 1e6
-    fig, (ax, ax_f) = new_figure(2, 1, width=7.0, height=4.6,
+    fig, (ax, ax_f) = new_figure(2, 1, width=6.0, height=4.0,
                                  gridspec_kw={"height_ratios": [1, 2]})
+    for axis in (ax.xaxis, ax_f.xaxis, ax_f.yaxis):    # few tick labels: each frame is a full
+        axis.set_major_locator(MaxNLocator(4))          # draw, and text dominates its cost
     ax.set_xlim(-0.1 * um * d.driver[-1] - 5.0, um * d.driver[-1] + 5.0)
     ax.set_ylim(-1.0, 1.0)
     ax.set_yticks([])
@@ -293,7 +296,15 @@ def stick_slip_animation(v: float = 0.0107, load: float = 1.0, k_t: float = 2.0e
                        f"the contact {state}")
         return block, driver, spring, force, title
 
-    return _animate(fig, update, d.t.size, d, interval)
+    anim = _animate(fig, update, d.t.size, d, interval)
+    # every frame is drawn by the writer's savefig; the canvas's idle redraw after each frame
+    # would draw it once more for nothing (this figure has no window to refresh)
+    fig.canvas.draw_idle = _no_idle_draw
+    return anim
+
+
+def _no_idle_draw(*args, **kwargs) -> None:
+    """A canvas ``draw_idle`` that does nothing (see :func:`stick_slip_animation`)."""
 
 
 # -- output ------------------------------------------------------------------------------------

@@ -36,7 +36,7 @@ from functools import cache
 import numpy as np
 from scipy.spatial import cKDTree
 
-from dem_edu.grading import Call, Check, Exercise, as_array, as_tuple
+from dem_edu.grading import Call, Check, Exercise, as_array, as_float, as_tuple
 
 _NB = "dem_edu.dem.neighbors"
 _HIDE_SEARCH = [f"{_NB}.brute_force_pairs", f"{_NB}.cell_list_pairs", f"{_NB}.verlet_list",
@@ -108,6 +108,9 @@ CP_EMPTY = {
 }
 CP_CASES = {"hand": (CP_HAND_X, CP_HAND_A, CP_SKIN), "hand_no_skin": (CP_HAND_X, CP_HAND_A, 0.0),
             **CP_RANDOM, **CP_EMPTY}
+# the rule "no Python loop over particles or pairs": 20 times the particles, the same code lines
+CP_VEC = {"vec_small": (*_packing(10, 3, 0.4, 1e-3, 0.2), 1e-4),
+          "vec_large": (*_packing(200, 3, 0.4, 1e-3, 0.2), 1e-4)}
 
 
 def _exact_pairs(x, a, skin) -> dict[tuple[int, int], Fraction]:
@@ -287,8 +290,17 @@ def _hand(r):
 
 CANDIDATE_PAIRS = Exercise(
     "10.candidate_pairs",
-    calls={name: Call(*args) for name, args in CP_CASES.items()},
+    calls={**{name: Call(*args) for name, args in CP_CASES.items()},
+           **{name: Call(*args) for name, args in CP_VEC.items()}},
     hidden=_HIDE_SEARCH,
+    hints=("Think of the N x N table of all pairs (i, j): which entries do you need (each pair "
+           "once, never a particle with itself), and what does each entry compare?",
+           "x[:, None, :] - x[None, :, :] is the (N, N, dim) table of all differences; the "
+           "radii broadcast the same way, a[:, None] + a[None, :]. Compare squared distances "
+           "with squared cutoffs: no square root needed.",
+           "mask = r2 < (a_i + a_j + s)^2 (strictly); np.triu(mask, k=1) keeps i < j; "
+           "np.nonzero(...) gives (i, j)."),
+    vectorised=("vec_small", "vec_large"),
     checks=[
         Check("random_packings", 3, _random,
               "compared with scipy's cKDTree on random 3-D, polydisperse 2-D and dilute "
@@ -322,6 +334,7 @@ MI_FAR[:, 2] = _RNG.uniform(-50.0, 50.0, 200)        # non-periodic: anything
 MI_RANDOM_L = np.array([0.01, 0.04])
 MI_RANDOM_PER = np.array([False, True])
 MI_RANDOM = _RNG.uniform(-3.0, 3.0, (500, 2)) * MI_RANDOM_L
+MI_LARGE = np.tile(MI_FAR, (20, 1))                  # 20 times "far": the rules only
 MI_CASES = {
     "edges": (MI_EDGES, MI_L, MI_PER),
     "far": (MI_FAR, MI_L, MI_PER),
@@ -342,11 +355,23 @@ def _within(r):
         d, L, per, out = _image(r, name)
         for k in np.flatnonzero(per):
             over = np.abs(out[:, k]) - 0.5 * L[k] * (1 + 1e-12)
-            m = int(np.argmax(over))
-            assert over[m] <= 0, (
+            m = int(np.argmax(np.where(np.isnan(over), np.inf, over)))
+            if over[m] <= 0:
+                continue
+            tol = 1e-9 * L[k] * (1 + np.abs(d[:, k]) / L[k])
+            if np.all(np.abs(out[:, k] - (d[:, k] - L[k] * np.floor(d[:, k] / L[k]))) <= tol):
+                why = ("np.floor gives the remainder in [0, L), not the nearest image: take "
+                       "away the nearest whole number of box lengths")
+            elif np.all(np.abs(out[:, k] - (d[:, k] - L[k] * np.trunc(d[:, k] / L[k]))) <=
+                        tol):
+                why = ("truncation (int, np.trunc, np.fmod) rounds towards zero and leaves up "
+                       "to a whole box length: take away the nearest whole number of boxes")
+            else:
+                why = "the nearest image lies within half a box length"
+            raise AssertionError(
                 f"case {name}, row {m}, axis {k}: d = {d[m, k]:.10g} m on a periodic axis of "
                 f"length L = {L[k]:g} m gave {out[m, k]:.10g} m, farther than L/2 = "
-                f"{L[k] / 2:g} m: the nearest image lies within half a box length")
+                f"{L[k] / 2:g} m: {why}")
 
 
 def _same_point(r):
@@ -407,8 +432,18 @@ def _far(r):
 
 MINIMUM_IMAGE = Exercise(
     "10.minimum_image",
-    calls={name: Call(*args) for name, args in MI_CASES.items()},
+    calls={**{name: Call(*args) for name, args in MI_CASES.items()},
+           "large": Call(MI_LARGE, MI_L, MI_PER)},
     hidden=[f"{_NB}._minimum_image"],
+    hints=("On a periodic axis d and d - kL (k a whole number) describe the same separation. "
+           "Which k makes |d - kL| smallest, and how do you compute it for a whole column at "
+           "once?",
+           "d / L counts box lengths; the nearest whole number of them is what to take away. "
+           "np.floor and truncation answer other questions (they leave |d'| up to L).",
+           "On a copy of d (np.array(d, dtype=float)), for the periodic columns only: "
+           "d[:, per] -= L[per] * np.rint(d[:, per] / L[per])."),
+    vectorised=("far", "large"),
+    unchanged_inputs=True,
     checks=[
         Check("within_half_a_box", 2, _within),
         Check("same_point_whole_boxes", 2, _same_point),
@@ -502,6 +537,14 @@ def _half_rule_rebuilds(r):
 MISSED_CONTACT = Exercise(
     "10.missed_contact",
     calls={name: Call(*args) for name, args in MC_CASES.items()},
+    hints=("Start the pair as close as it can be while still left out of the list. How far "
+           "must the gap then close before they touch?",
+           "Under the wrong rule each particle may move up to the threshold without a rebuild. "
+           "One particle alone closes the gap by at most the threshold <= s: not enough. Move "
+           "both, head on.",
+           "Gap exactly s at x_ref (left out: the rule is strict); then move each particle "
+           "towards the other by a distance between s/2 and the threshold, e.g. halfway "
+           "between them: the gap becomes negative, and each moved more than s/2."),
     checks=[
         Check("not_listed_at_build", 2, _not_listed),
         Check("wrong_rule_keeps_the_list", 2, _wrong_rule_keeps),
@@ -518,15 +561,27 @@ PT_CASES = {
     "spheres": ([x for x, _ in PT_SPHERES], [a for _, a in PT_SPHERES], 1e-4),
     "disks": ([x for x, _ in PT_DISKS], [a for _, a in PT_DISKS], 5e-5),
 }
+# the rule "no loop over particles or pairs": one packing of 200, then one of 4000 spheres
+PT_VEC = {name: ([x], [a], 1e-4) for name, (x, a) in
+          (("vec_small", _packing(200, 3, 0.4, 1e-3, 0.2)),
+           ("vec_large", _packing(4000, 3, 0.4, 1e-3, 0.2)))}
 
 
 @cache
 def _cell_tests(case: str, k: int) -> int:
     """Distance tests of the contract's cell list by a dictionary of occupied cells and all
     3^dim - 1 offsets (each neighbour pair of cells met twice, halved)."""
+    own, neighbours = _cell_parts(case, k, 2.0)
+    return own + neighbours
+
+
+@cache
+def _cell_parts(case: str, k: int, diameters: float) -> tuple[int, int]:
+    """(tests inside cells, tests between neighbouring cells) for cells of side
+    diameters * max(a) + skin (the contract: 2)."""
     xs, radii, skin = PT_CASES[case]
     x, a = xs[k], radii[k]
-    h = 2.0 * float(a.max()) + skin
+    h = diameters * float(a.max()) + skin
     cells = Counter(map(tuple, np.floor((x - x.min(axis=0)) / h).astype(int).tolist()))
     own = sum(m * (m - 1) // 2 for m in cells.values())
     twice = 0
@@ -535,7 +590,7 @@ def _cell_tests(case: str, k: int) -> int:
         for o in offsets:
             twice += m * cells.get(tuple(ci + oi for ci, oi in zip(c, o, strict=True)), 0)
     assert twice % 2 == 0
-    return own + twice // 2
+    return own, twice // 2
 
 
 @cache
@@ -569,10 +624,18 @@ def _brute(r):
         n, y = _line(r, name, "brute force")
         want = (n - 1) / 2
         bad = np.flatnonzero(~(np.abs(y - want) <= 1e-12 * want))
-        assert bad.size == 0, (
-            f"case {name}: the brute force tests every pair once, N(N-1)/2 tests, so "
-            f"(N-1)/2 = {want[bad[0]]:g} per particle at N = {n[bad[0]]:g}; plotted "
-            f"{y[bad[0]]:.6g}")
+        if bad.size == 0:
+            continue
+        m = int(bad[0])
+        why = ""
+        if abs(y[m] - want[m] * n[m]) <= 1e-9 * want[m] * n[m]:
+            why = ": that is the total N(N-1)/2, not per particle (divide by N)"
+        elif abs(y[m] - n[m]) <= 1e-9 * n[m] or abs(y[m] - n[m] / 2) <= 1e-9 * n[m]:
+            why = (": N^2 (or N^2/2) counts each pair twice or a particle with itself; the "
+                   "brute force tests each pair once, i < j")
+        raise AssertionError(
+            f"case {name}: the brute force tests every pair once, so (N-1)/2 = {want[m]:g} "
+            f"tests per particle at N = {n[m]:g}; plotted {y[m]:.6g}{why}")
 
 
 def _cell(r):
@@ -584,11 +647,27 @@ def _cell(r):
             if abs(got - want) <= 1e-3 * want:
                 continue
             ratio = got / want
-            hint = ("about twice the count: each pair of neighbouring cells is met from both "
-                    "sides; keep half of the offsets" if 1.7 < ratio < 2.3 else
-                    "count each pair of particles in the same cell once, and never a particle "
-                    "with itself" if ratio > 1 else
-                    "too few tests: every pair in the same or a neighbouring cell is tested")
+            own, between = _cell_parts(name, k, 2.0)
+
+            def near(value, got=got):
+                return abs(got - value) <= 1e-3 * max(value, 1)
+
+            if near(want * n[k]) or near(want * n[k] / 2):
+                hint = ("your y is the total count, not the count per particle: divide by N")
+            elif near(own):
+                hint = ("only pairs inside the same cell were counted: a partner may also sit "
+                        "in any of the 3^dim - 1 neighbouring cells")
+            elif near(own + 2 * between):
+                hint = ("twice the tests between cells: each pair of neighbouring cells is met "
+                        "from both sides; keep half of the offsets")
+            elif near(sum(_cell_parts(name, k, 1.0))):
+                hint = ("that is the count for cells of side max(a) + s: the cells must be at "
+                        "least one cutoff, 2 max(a) + s, wide")
+            elif ratio > 1:
+                hint = ("too many tests: count each pair of particles in the same cell once, "
+                        "never a particle with itself, and each pair of neighbouring cells once")
+            else:
+                hint = "too few tests: every pair in the same or a neighbouring cell is tested"
             raise AssertionError(
                 f"case {name}, N = {n[k]:g}: cells of side 2 max(a) + s give {want} distance "
                 f"tests ({want / n[k]:.4g} per particle); plotted {y[k]:.4g} per particle "
@@ -631,8 +710,21 @@ def _axes_style(r):
 
 PLOT_PAIR_TESTS = Exercise(
     "10.plot_pair_tests",
-    calls={name: Call(*args) for name, args in PT_CASES.items()},
+    calls={**{name: Call(*args) for name, args in PT_CASES.items()},
+           **{name: Call(*args) for name, args in PT_VEC.items()}},
     hidden=_HIDE_SEARCH + [f"{_NB}._half_offsets"],
+    hints=("You need not test any pair: only count. The brute force's count follows from N. "
+           "For the cell list, the count depends only on how many particles each occupied "
+           "cell holds and which occupied cells are neighbours.",
+           "Give every particle one integer key for its cell (np.floor, then "
+           "np.ravel_multi_index); np.unique(keys, return_counts=True) gives the occupied "
+           "cells and their counts. A cell of n particles holds n(n-1)/2 pairs; two "
+           "neighbouring cells of n and m particles make n m tests.",
+           "Loop over the half of the 3^dim - 1 offsets whose first non-zero component is +1 "
+           "(tuples compare lexicographically: o > (0, 0, 0)); look each neighbour's key up "
+           "among the occupied ones with np.searchsorted; pad the cell grid by one layer so "
+           "that neighbour keys never wrap around."),
+    vectorised=("vec_small", "vec_large"),
     checks=[
         Check("brute_force_line", 1, _brute),
         Check("cell_list_counts", 3, _cell),
@@ -642,4 +734,83 @@ PLOT_PAIR_TESTS = Exercise(
     ],
 )
 
-EXERCISES = [CANDIDATE_PAIRS, MINIMUM_IMAGE, MISSED_CONTACT, PLOT_PAIR_TESTS]
+# -- 10.predict_cell_tests (prediction) ----------------------------------------------------------
+
+# the lesson's packings: phi = 0.4 in 3-D, radii uniform in 1 mm (1 +- 0.2), skin 0.1 mm
+PC_PHI, PC_A, PC_SPREAD, PC_SKIN = 0.4, 1e-3, 0.2, 1e-4
+PC_TOL = 0.10
+
+
+def _cell_estimate() -> float:
+    """(1/2) 3^3 rho h^3 for a large packing: rho = phi / ((4/3) pi <a^3>), <a^3> of the
+    uniform radius distribution, h = 2 max(a) + s with max(a) -> a (1 + spread)."""
+    lo, hi = PC_A * (1 - PC_SPREAD), PC_A * (1 + PC_SPREAD)
+    mean_a3 = (hi**4 - lo**4) / (4.0 * (hi - lo))
+    rho = PC_PHI / (4.0 / 3.0 * math.pi * mean_a3)
+    return 0.5 * 27.0 * rho * (2.0 * hi + PC_SKIN) ** 3
+
+
+def _predict_cell(r):
+    got = as_float(r["predict"], "your estimate")
+    want = _cell_estimate()
+    if abs(got - want) <= PC_TOL * want:
+        return None
+    lo, hi = PC_A * (1 - PC_SPREAD), PC_A * (1 + PC_SPREAD)
+    mean_a3 = (hi**4 - lo**4) / (4.0 * (hi - lo))
+    rho = PC_PHI / (4.0 / 3.0 * math.pi * mean_a3)
+    near = [(2.0 * want, "twice the estimate: each distance test serves two particles, so "
+                         "count half of 3^dim rho h^3 per particle"),
+            (0.5 * 27.0 * rho * (2.0 * PC_A + PC_SKIN) ** 3,
+             "the cell side is set by the largest radius, 2 max(a) + s, not the mean"),
+            (0.5 * 27.0 * rho * (hi + PC_SKIN) ** 3,
+             "h is a diameter plus the skin, 2 max(a) + s, not a radius plus the skin"),
+            (want / 1e9, "units: with rho in 1/m^3 and h in m the product is a pure number")]
+    why = next((text for value, text in near if abs(got - value) <= PC_TOL * value),
+               "estimate rho = N/L^3 from the solid fraction and the mean sphere volume, and "
+               "h from the largest radius")
+    raise AssertionError(
+        f"your estimate {got:.4g} tests per particle is not within {PC_TOL:.0%} of "
+        f"(1/2) 3^3 rho h^3 for phi = {PC_PHI}, radii {PC_A * 1e3:g} mm +-{PC_SPREAD:.0%}, "
+        f"skin {PC_SKIN * 1e3:g} mm: {why}")
+
+
+PREDICT_CELL_TESTS = Exercise(
+    "10.predict_cell_tests",
+    calls={"predict": Call()},
+    hints=("A cell holds about rho h^3 particles, and each particle meets the particles of "
+           "3^3 cells; how many of those meetings are tests of their own?",
+           "rho = N / L^3 with L^3 = (sum of sphere volumes) / phi, so rho = phi / ((4/3) pi "
+           "<a^3>); <a^3> of radii uniform between 0.8 and 1.2 mm is (1.2^4 - 0.8^4)/(4 * 0.4) "
+           "mm^3.",
+           "h = 2 * 1.2 mm + 0.1 mm = 2.5 mm; the estimate is 13.5 rho h^3 (about 19)."),
+    checks=[Check("estimate", 2, _predict_cell,
+                  "judged against (1/2) 3^3 rho h^3 within 10 %")],
+)
+
+# -- 10.predict_one_mover (prediction) -----------------------------------------------------------
+
+def _predict_one(r):
+    got = r["predict"]
+    assert isinstance(got, str), f"return 'yes' or 'no' (a string), got {type(got).__name__}"
+    answer = got.strip().lower()
+    assert answer in ("yes", "no"), f"return 'yes' or 'no', got {got!r}"
+    if answer == "yes":
+        raise AssertionError(
+            "'yes' is not right: one particle closes the gap by at most its own "
+            "displacement, which the shortcut caps at the threshold <= s, starting from a gap "
+            ">= s; can the gap become negative?")
+
+
+PREDICT_ONE_MOVER = Exercise(
+    "10.predict_one_mover",
+    calls={"predict": Call()},
+    hints=("Write the gap after the move with the triangle inequality, with only one "
+           "displacement in it.",
+           "The gap at build time is at least s; the one particle moved at most the threshold, "
+           "which is at most s."),
+    checks=[Check("one_particle_cannot", 1, _predict_one,
+                  "a choice: 'yes' or 'no'")],
+)
+
+EXERCISES = [CANDIDATE_PAIRS, MINIMUM_IMAGE, MISSED_CONTACT, PLOT_PAIR_TESTS,
+             PREDICT_CELL_TESTS, PREDICT_ONE_MOVER]

@@ -1,4 +1,5 @@
 EXERCISE = "07.coulomb_force"
+CAUSE = {'slip_magnitude': 'clipped'}
 
 import numpy as np  # noqa: E402
 

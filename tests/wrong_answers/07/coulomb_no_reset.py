@@ -1,5 +1,6 @@
 EXERCISE = "07.coulomb_force"
 FAILS = ["reset_reproduces_force"]
+CAUSE = 'kept as it was'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "07.coulomb_force"
 FAILS = ["damping_opposes_motion", "stick"]
+CAUSE = {'stick': 'wrong sign', 'damping_opposes_motion': 'oppose'}
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "07.coulomb_force"
 FAILS = ["slip_magnitude"]
+CAUSE = 'static limit mu_s F; a sliding contact carries the dynamic'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "07.coulomb_force"
 FAILS = ["stick", "sliding_flags"]
+CAUSE = {'stick': 'stick test compares'}
 
 import numpy as np  # noqa: E402
 

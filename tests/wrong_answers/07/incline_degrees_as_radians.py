@@ -1,4 +1,5 @@
 EXERCISE = "07.incline_acceleration"
+CAUSE = 'degrees'
 
 import math  # noqa: E402
 

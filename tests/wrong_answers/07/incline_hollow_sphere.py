@@ -1,5 +1,6 @@
 EXERCISE = "07.incline_acceleration"
 FAILS = ["sphere"]
+CAUSE = 'hollow'
 
 import math  # noqa: E402
 

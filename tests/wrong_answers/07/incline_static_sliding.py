@@ -1,5 +1,6 @@
 EXERCISE = "07.incline_acceleration"
 FAILS = ["block"]
+CAUSE = 'dynamic friction mu_d, not mu_s'
 
 import math  # noqa: E402
 

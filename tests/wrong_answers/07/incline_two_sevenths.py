@@ -1,5 +1,6 @@
 EXERCISE = "07.incline_acceleration"
 FAILS = ["rolling_threshold", "sphere"]
+CAUSE = {'sphere': 'does not slide.*roll'}
 
 import math  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "07.plot_stick_slip"
 FAILS = ["limit_lines"]
+CAUSE = 'must be the constant'
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402

@@ -1,5 +1,6 @@
 EXERCISE = "07.plot_stick_slip"
 FAILS = ["stick_slip_rule"]
+CAUSE = 'slips: \\|f\\| = mu_d F'
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402

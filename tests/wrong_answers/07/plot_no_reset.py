@@ -1,5 +1,6 @@
 EXERCISE = "07.plot_stick_slip"
 FAILS = ["stick_slip_rule"]
+CAUSE = 'kept sliding instead'
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402

@@ -1,5 +1,6 @@
 EXERCISE = "07.plot_stick_slip"
 FAILS = ["step_times"]
+CAUSE = 't = k dt'
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402

@@ -1,5 +1,6 @@
 EXERCISE = "07.project_spring"
 FAILS = ["only_normal_part_removed", "turned_normal"]
+CAUSE = {'only_normal_part_removed': 'rescale'}
 
 import numpy as np  # noqa: E402
 

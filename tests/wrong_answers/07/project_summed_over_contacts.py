@@ -1,5 +1,6 @@
 EXERCISE = "07.project_spring"
 FAILS = ["in_tangent_plane"]
+CAUSE = 'summed over all contacts'
 
 import numpy as np  # noqa: E402
 

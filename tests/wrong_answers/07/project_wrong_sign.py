@@ -1,5 +1,6 @@
 EXERCISE = "07.project_spring"
 FAILS = ["in_tangent_plane", "turned_normal"]
+CAUSE = 'added the normal part'
 
 import numpy as np  # noqa: E402
 

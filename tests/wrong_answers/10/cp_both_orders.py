@@ -1,5 +1,6 @@
 EXERCISE = "10.candidate_pairs"
 FAILS = ["each_pair_once"]
+CAUSE = 'no \\(j, i\\)'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "10.candidate_pairs"
 FAILS = ["random_packings", "hand_built_cases"]
+CAUSE = {'random_packings': 'own cutoff'}
 
 import numpy as np  # noqa: E402
 

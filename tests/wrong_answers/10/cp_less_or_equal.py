@@ -1,5 +1,6 @@
 EXERCISE = "10.candidate_pairs"
 FAILS = ["strict_at_the_skin"]
+CAUSE = 'criterion is strict'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "10.candidate_pairs"
 FAILS = ["random_packings"]
+CAUSE = {'random_packings': 'added once'}
 
 import numpy as np  # noqa: E402
 

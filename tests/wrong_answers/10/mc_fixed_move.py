@@ -1,5 +1,6 @@
 EXERCISE = "10.missed_contact"
 FAILS = ["wrong_rule_keeps_the_list"]
+CAUSE = 'at most the threshold'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "10.missed_contact"
 FAILS = ["touching_now", "s_half_rule_rebuilds"]
+CAUSE = {'touching_now': 'overlap\\s+must be > 0'}
 
 import numpy as np  # noqa: E402
 

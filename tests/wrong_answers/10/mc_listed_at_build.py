@@ -1,5 +1,6 @@
 EXERCISE = "10.missed_contact"
 FAILS = ["not_listed_at_build"]
+CAUSE = 'in the list'
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "10.missed_contact"
 FAILS = ["touching_now"]
+CAUSE = 'two displacements'
 
 import numpy as np  # noqa: E402
 

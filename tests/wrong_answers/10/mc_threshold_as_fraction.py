@@ -1,5 +1,6 @@
 EXERCISE = "10.missed_contact"
 FAILS = ["touching_now", "s_half_rule_rebuilds"]
+CAUSE = {'s_half_rule_rebuilds': 'no particle moved more than s/2'}
 
 import numpy as np  # noqa: E402
 

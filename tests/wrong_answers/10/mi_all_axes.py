@@ -1,5 +1,6 @@
 EXERCISE = "10.minimum_image"
 FAILS = ["non_periodic_axes_untouched"]
+CAUSE = 'only periodic axes'
 
 import numpy as np  # noqa: E402
 

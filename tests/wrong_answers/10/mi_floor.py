@@ -1,5 +1,6 @@
 EXERCISE = "10.minimum_image"
 FAILS = ["within_half_a_box"]
+CAUSE = {'within_half_a_box': 'np.floor'}
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "10.minimum_image"
 FAILS = ["same_point_whole_boxes"]
+CAUSE = 'whole number of box lengths'
 
 import numpy as np  # noqa: E402
 

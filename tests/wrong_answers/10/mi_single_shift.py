@@ -1,5 +1,6 @@
 EXERCISE = "10.minimum_image"
 FAILS = ["far_images", "within_half_a_box"]
+CAUSE = {'far_images': 'many boxes away'}
 
 import numpy as np  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "10.plot_pair_tests"
 FAILS = ["cell_list_counts"]
+CAUSE = 'from both sides'
 
 import itertools  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "10.plot_pair_tests"
 FAILS = ["brute_force_line"]
+CAUSE = 'each pair twice'
 
 import itertools  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "10.plot_pair_tests"
 FAILS = ["cell_list_counts"]
+CAUSE = 'at\\s+least one cutoff'
 
 import itertools  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "10.plot_pair_tests"
 FAILS = ["log_axes_and_labels"]
+CAUSE = 'logarithmic'
 
 import itertools  # noqa: E402
 

@@ -1,5 +1,6 @@
 EXERCISE = "10.plot_pair_tests"
 FAILS = ["every_candidate_tested", "cell_list_counts"]
+CAUSE = {'cell_list_counts': 'neighbouring cells'}
 
 import itertools  # noqa: E402
 

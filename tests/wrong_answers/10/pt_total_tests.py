@@ -1,5 +1,6 @@
 EXERCISE = "10.plot_pair_tests"
 FAILS = ["brute_force_line", "cell_list_counts", "flat_per_particle"]
+CAUSE = {'brute_force_line': 'not per particle', 'cell_list_counts': 'total count'}
 
 import itertools  # noqa: E402
 
