@@ -9,39 +9,19 @@ fails without that tag fails the test. Each unsolved exercise must show as one l
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
 import pytest
 
 from dem_edu.grading.release import RAISES_TAG, release
 
-nbformat = pytest.importorskip("nbformat")
-nbclient = pytest.importorskip("nbclient")
-
 LESSONS = sorted((Path(__file__).resolve().parent.parent / "lessons").glob("[0-9][0-9]_*.ipynb"))
 
 
-def _execute(path: Path, cwd: Path):
-    nb = nbformat.read(path, as_version=4)
-    env_backend = os.environ.get("MPLBACKEND")
-    os.environ["MPLBACKEND"] = "Agg"
-    try:
-        client = nbclient.NotebookClient(nb, timeout=120, kernel_name="python3",
-                                         resources={"metadata": {"path": str(cwd)}})
-        client.execute()
-    finally:
-        if env_backend is None:
-            os.environ.pop("MPLBACKEND", None)
-        else:
-            os.environ["MPLBACKEND"] = env_backend
-    return nb
-
-
 @pytest.mark.parametrize("path", LESSONS, ids=[p.stem for p in LESSONS])
-def test_released_lesson_runs_top_to_bottom(path, tmp_path):
+def test_released_lesson_runs_top_to_bottom(path, tmp_path, run_notebook):
     [student] = release(path, tmp_path / "student")
-    nb = _execute(student, tmp_path)
+    nb = run_notebook(student, tmp_path)
     unsolved = []
     for cell in nb.cells:
         if cell.cell_type != "code":
