@@ -240,9 +240,18 @@ def velocity_verlet_step(x: np.ndarray, v: np.ndarray, a_n: np.ndarray, a: Accel
     at the Euler predictor of v_{n+1}, which keeps the method second order with one evaluation
     per step.  Returns ``(x_{n+1}, v_{n+1}, a_{n+1})``.
     """
-    x_new = x + dt * (v + 0.5 * dt * a_n)
-    a_new = a(x_new, v + dt * a_n, t + dt)
-    v_new = v + 0.5 * dt * (a_n + a_new)
+    # the same arithmetic as x + dt (v + (dt/2) a_n) etc., in place on fresh arrays: an
+    # engine's (2N, 3) state then makes no further temporaries
+    x_new = a_n * (0.5 * dt)
+    x_new += v
+    x_new *= dt
+    x_new += x
+    v_pred = a_n * dt
+    v_pred += v
+    a_new = a(x_new, v_pred, t + dt)
+    v_new = a_n + a_new
+    v_new *= 0.5 * dt
+    v_new += v
     return x_new, v_new, a_new
 
 
