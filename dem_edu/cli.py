@@ -214,7 +214,8 @@ def _register_figures(sub) -> None:
 
 # -- main --------------------------------------------------------------------------------------
 
-_PLUGINS = ["dem_edu.grading.commands", "dem_edu.commands.collide", "dem_edu.commands.run"]
+_PLUGINS = ["dem_edu.grading.commands", "dem_edu.commands.collide", "dem_edu.commands.run",
+            "dem_edu.commands.export"]
 
 
 def build_parser() -> argparse.ArgumentParser:

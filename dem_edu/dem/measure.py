@@ -36,12 +36,15 @@ import numpy as np
 from dem_edu.dem.engine import Contacts, Simulation
 
 __all__ = [
+    "Collision",
     "Energies",
     "Profiles",
     "coordination",
     "energies",
     "kinetic_stress",
     "love_weber_stress",
+    "pair_collision",
+    "stress_profile",
     "profiles",
     "segment_fraction",
     "slice_volume",
@@ -230,3 +233,68 @@ def profiles(sim: Simulation, edges, *, axis: int | None = None) -> Profiles:
             velocity[b] = np.average(v[inside], axis=0, weights=m[inside])
     return Profiles(axis=axis, edges=edges, centres=0.5 * (edges[:-1] + edges[1:]),
                     solid_fraction=fraction, velocity=velocity, count=count)
+
+
+@dataclass(frozen=True)
+class Collision:
+    """A two-particle impact measured from frames: ``e`` = -u_n(after)/u_n(before) the normal
+    restitution [-], ``t_c`` the contact duration [s] (from the interpolated zero crossings of
+    the overlap), ``t_start`` [s] when the contact began, ``steps_per_contact`` t_c/Δt."""
+
+    e: float
+    t_c: float
+    t_start: float
+    steps_per_contact: float
+
+
+def _crossing(t, d, k) -> float:
+    """Time where d crosses 0 between samples k-1 and k (linear interpolation)."""
+    return float(t[k - 1] + (t[k] - t[k - 1]) * d[k - 1] / (d[k - 1] - d[k]))
+
+
+def pair_collision(frames: dict, i: int = 0, j: int = 1) -> Collision:
+    r"""The impact of particles ``i`` and ``j`` in ``frames`` (the format of
+    :mod:`dem_edu.dem.output`, a frame every step or so): the overlap
+    δ(t) = a_i + a_j - |x_i - x_j| is sampled at each frame, the contact runs from its first
+    zero crossing upwards to the next downwards (each interpolated linearly between frames,
+    so the frame interval's error on t_c is second order), and
+
+    .. math:: e = -\frac{u_n(t_{end})}{u_n(t_{start})},\qquad u_n = (v_i - v_j)\cdot n,\quad
+              n = (x_i - x_j)/|x_i - x_j|,
+
+    taken at the first frame before and the first frame after the contact (no other force
+    acts then). Raises ``ValueError`` when the frames hold no complete contact."""
+    x = np.asarray(frames["x"], dtype=float)
+    v = np.asarray(frames["v"], dtype=float)
+    t = np.asarray(frames["t"], dtype=float)
+    a = np.asarray(frames["radius"], dtype=float)
+    b = x[:, i] - x[:, j]
+    r = np.linalg.norm(b, axis=1)
+    d = a[i] + a[j] - r
+    on = np.flatnonzero(d > 0.0)
+    if on.size == 0 or on[0] == 0:
+        raise ValueError("the frames hold no contact that starts after the first frame")
+    k0 = int(on[0])
+    off = np.flatnonzero(d[k0:] <= 0.0)
+    if off.size == 0:
+        raise ValueError("the contact has not ended by the last frame: run longer")
+    k1 = k0 + int(off[0])
+    n = b / r[:, np.newaxis]
+    u = np.einsum("fc,fc->f", v[:, i] - v[:, j], n)
+    t0, t1 = _crossing(t, d, k0), _crossing(t, d, k1)
+    dt = float(np.asarray(frames["dt"]))
+    return Collision(e=float(-u[k1] / u[k0 - 1]), t_c=t1 - t0, t_start=t0,
+                     steps_per_contact=(t1 - t0) / dt)
+
+
+def stress_profile(sim: Simulation, edges, *, axis: int | None = None,
+                   contacts: Contacts | None = None) -> np.ndarray:
+    """σ_aa (B,) [Pa] (2-D: [N/m]) of slabs ``edges`` (B+1,) [m] along ``axis`` (default:
+    against gravity): the Love-Weber stress (:func:`love_weber_stress`) of each slab, its
+    component along the axis, compression positive. A loop over the B slabs only."""
+    if axis is None:
+        axis = int(np.argmax(np.abs(sim.gravity)))
+    edges = np.asarray(edges, dtype=float)
+    c = sim.contacts() if contacts is None else contacts
+    return np.array([love_weber_stress(sim, axis=axis, lo=lo, hi=hi, contacts=c)[axis, axis]
+                     for lo, hi in zip(edges[:-1], edges[1:], strict=True)])

@@ -22,6 +22,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from dem_edu.errors import SimulationDiverged
+
 __all__ = ["INSTALL_HINT", "LammpsFailed", "LammpsNotFound", "demedu_line", "find_lmp",
            "lammps_env", "loop_times", "run_lmp"]
 
@@ -32,8 +34,9 @@ class LammpsNotFound(ValueError):
     """No ``lmp`` executable beside the interpreter or on PATH."""
 
 
-class LammpsFailed(RuntimeError):
-    """LAMMPS ran but exited with an error, or its log lacks an expected line."""
+class LammpsFailed(SimulationDiverged):
+    """LAMMPS ran but exited with an error (lost atoms, a bad setting), or its log lacks an
+    expected line: a failed run (the command line's exit status 3)."""
 
 
 def find_lmp() -> str:
