@@ -296,9 +296,36 @@ RUN = [
     (["decline", "--nope"], BAD, "--nope"),
 ]
 
+EXPORT = [
+    # the engine, the scene, the options of dem-edu run
+    (["gromacs", "decline", "--out", "{dir}"], BAD, "ENGINE"),
+    (["lammps", "drum", "--out", "{dir}"], BAD, "SCENE"),
+    (["lammps", "decline"], BAD, "--out"),
+    (["lammps", "decline", "--preset", "damp", "--out", "{dir}"], BAD, "--preset"),
+    (["lammps", "decline", "--incline", "75", "--out", "{dir}"], BAD, "--incline"),
+    (["lammps", "hopper", "--incline", "20", "--out", "{dir}"], BAD, "--incline"),
+    (["lammps", "decline", "--n", "0", "--out", "{dir}"], BAD, "--n"),
+    (["lammps", "decline", "--n", "100000000", "--out", "{dir}"], BAD, "--n"),
+    (["lammps", "decline", "--spread", "nan", "--out", "{dir}"], BAD, "--spread"),
+    (["lammps", "decline", "--spread", "1.5", "--out", "{dir}"], BAD, "--spread"),
+    (["lammps", "decline", "--spread", "0", "--every", "0", "--out", "{dir}"], BAD, "--every"),
+    (["lammps", "decline", "--spread", "0", "--every", "x", "--out", "{dir}"], BAD, "--every"),
+    # parts LAMMPS cannot express, refused by name before anything is written
+    (["lammps", "decline", "--out", "{dir}"], BAD, "--spread"),             # k per pair
+    (["lammps", "decline", "--preset", "wet", "--spread", "0", "--out", "{dir}"], BAD,
+     "LiquidBridge"),
+    (["lammps", "belt", "--spread", "0", "--out", "{dir}"], BAD, "moving finite plane"),
+    # output folders
+    (["lammps", "decline", "--spread", "0", "--out", "{file}"], BAD, "--out"),
+    (["lammps", "decline", "--spread", "0", "--out", "{missing}/run"], BAD, "--out"),
+    (["lammps", "decline", "--spread", "0", "--out", "{ro}/run"], BAD, "--out"),
+    (["lammps", "decline", "--spread", "0", "--out", ""], BAD, "--out"),
+]
+
 TABLE = {
     "tables pendulum": PENDULUM, "tables heat": HEAT, "collide": COLLIDE,
     "figures": FIGURES, "check": CHECK, "grade": GRADE, "release": RELEASE, "run": RUN,
+    "export": EXPORT,
 }
 CASES = [(command, argv, code, flag) for command, rows in TABLE.items()
          for argv, code, flag in rows]
@@ -363,7 +390,8 @@ def test_bad_input_is_one_line_naming_the_option(capsys, tmp_path, monkeypatch, 
 
 def test_every_command_has_at_least_ten_bad_inputs():
     commands = {name for name in cli.build_parser()._subparsers._group_actions[0].choices}
-    assert commands == {"tables", "figures", "collide", "check", "grade", "release", "run"}
+    assert commands == {"tables", "figures", "collide", "check", "grade", "release", "run",
+                        "export"}
     for name, rows in TABLE.items():
         assert len(rows) >= 10, name
     assert len(COLLIDE) >= 100

@@ -61,12 +61,12 @@ Walls (``fix wall/gran`` for the classic shapes, ``fix wall/gran/region`` otherw
   frame, rotated into place, with every face but the rectangle itself open (``open 1`` ...
   ``open 5``), so particles touch the face and its rim exactly as here; the block's depth
   behind the face, 2 a_max + skin, keeps the back of the plate untouchable as here;
-* a static :class:`~dem_edu.dem.walls.Cylinder` along a coordinate axis:
-  ``region cylinder`` (``side in`` for a drum, ``side out`` for a pulley), its
-  ``length_range`` as the region's ends (open);
+* a static, infinitely long :class:`~dem_edu.dem.walls.Cylinder` along a coordinate axis:
+  ``region cylinder`` (``side in`` for a drum, ``side out`` for a pulley);
 * refused: a moving finite plane (a belt's top: LAMMPS moves a region's geometry with its
   surface), a moving plane whose velocity is not along one axis, a turning cylinder, a
-  cylinder not along an axis.
+  cylinder not along an axis, a finite cylinder (LAMMPS's open region cylinder is touched on
+  its end rims, dem_edu's ends are open without a rim).
 
 Box: periodic axes of the engine's :class:`~dem_edu.dem.neighbors.Box` are periodic with the
 same bounds; the others are shrink-wrapped with a minimum on both sides (``mm``) around the
@@ -420,7 +420,7 @@ def _wall_lines(k: int, wall, law: _Law, depth: float, dim: int) -> tuple[list[s
         lines = []
         rotate = ""
         if angle != 0.0:
-            lines.append(f"variable wall{k}_angle equal {_g(angle)}")
+            lines.append(f"variable wall{k}_angle equal {_g(math.radians(angle))}")
             rotate = (f" rotate v_wall{k}_angle {_g(p[0])} {_g(p[1])} {_g(p[2])} "
                       f"{_g(axis[0])} {_g(axis[1])} {_g(axis[2])}")
         lines.append(f"region wall{k} block {_g(p[0] + s0)} {_g(p[0] + s1)} {_g(p[1] + t0)} "
@@ -437,16 +437,15 @@ def _wall_lines(k: int, wall, law: _Law, depth: float, dim: int) -> tuple[list[s
         if along is None:
             raise Inexpressible(f"{where}: its axis {wall.axis.tolist()} is not along x, y or "
                                 "z; LAMMPS's region cylinder is axis-aligned")
+        if wall.length_range is not None:
+            raise Inexpressible(f"{where}: a finite cylinder (length_range = "
+                                f"{wall.length_range}); LAMMPS's open-ended region cylinder "
+                                "is touched on its end rims, dem_edu's is not")
         ax, _ = along
         c = [float(wall.point[i]) for i in range(3) if i != ax]
-        lo, hi = ("INF", "INF") if wall.length_range is None else (
-            _g(wall.point[ax] + wall.length_range[0]), _g(wall.point[ax] + wall.length_range[1]))
-        if wall.length_range is None:
-            lo = "-INF"
         side = "in" if wall.inside else "out"
-        ends = " open 1 open 2" if wall.length_range is not None else ""
         return ([f"region wall{k} cylinder {_AXES[ax]} {_g(c[0])} {_g(c[1])} "
-                 f"{_g(wall.radius)} {lo} {hi} side {side}{ends} units box",
+                 f"{_g(wall.radius)} INF INF side {side} units box",
                  f"{fix} wall/gran/region granular {law.words} region wall{k} contacts"],
                 f"{where}: region cylinder along {_AXES[ax]}, side {side}")
     raise Inexpressible(f"{where}: this wall kind has no LAMMPS wall")
