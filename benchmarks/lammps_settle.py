@@ -124,16 +124,15 @@ COLUMNS = {
     2: {1000: (100,), 8000: (800,), 32000: (3200,), 100000: (10000,)},
 }
 
-INSTALL_HINT = 'LAMMPS is not installed: pip install "dem_edu[lammps]"'
-
-
-class LammpsNotFound(RuntimeError):
-    """No ``lmp`` executable next to the interpreter or on PATH."""
-
-
-class LammpsFailed(RuntimeError):
-    """LAMMPS ran but exited with an error or printed no loop time."""
-
+# LAMMPS is found and run by the package (one implementation, used by the export too)
+from dem_edu.lammps.runner import (  # noqa: E402
+    INSTALL_HINT,  # noqa: F401
+    LammpsFailed,
+    LammpsNotFound,
+    demedu_line,
+    find_lmp,
+)
+from dem_edu.lammps.runner import run_lmp as _run_lmp  # noqa: E402
 
 # --- contact parameters ----------------------------------------------------------------------
 
@@ -329,53 +328,10 @@ def settle_input(dim: int, n: int, steps: int, settle: int, c: Contact,
 
 # --- running LAMMPS --------------------------------------------------------------------------
 
-def find_lmp() -> str:
-    """Path of the ``lmp`` executable: beside ``sys.executable``, else on PATH."""
-    beside = Path(sys.executable).parent / "lmp"
-    if beside.is_file() and os.access(beside, os.X_OK):
-        return str(beside)
-    found = shutil.which("lmp")
-    if found is None:
-        raise LammpsNotFound(INSTALL_HINT)
-    return found
-
-
-def lammps_env(lmp: str) -> dict[str, str]:
-    """Environment for the LAMMPS child: one OpenMP thread, the env's lib/ on LD_LIBRARY_PATH.
-
-    The ``mpich`` wheel installs ``libmpi.so.12`` into ``<env>/lib``; ``<env>`` is taken both
-    from ``sys.prefix`` and from the folder above the ``bin/`` that holds ``lmp``.
-    """
-    env = dict(os.environ)
-    env["OMP_NUM_THREADS"] = "1"
-    libs = []
-    for prefix in (Path(sys.prefix), Path(lmp).resolve().parent.parent):
-        lib = prefix / "lib"
-        if lib.is_dir() and str(lib) not in libs:
-            libs.append(str(lib))
-    old = env.get("LD_LIBRARY_PATH")
-    env["LD_LIBRARY_PATH"] = os.pathsep.join(libs + ([old] if old else []))
-    return env
-
-
 def run_lmp(script: str, workdir: Path, timeout_s: float | None = None) -> str:
-    """Run ``script`` with LAMMPS in ``workdir``; return the text of its log file."""
-    lmp = find_lmp()
-    (workdir / "in.lammps").write_text(script)
-    cmd = [lmp, "-in", "in.lammps", "-log", "log.lammps", "-screen", "none", "-nocite"]
-    try:
-        proc = subprocess.run(cmd, cwd=workdir, env=lammps_env(lmp), capture_output=True,
-                              text=True, timeout=timeout_s, check=False)
-    except FileNotFoundError as exc:
-        raise LammpsNotFound(INSTALL_HINT) from exc
-    log_path = workdir / "log.lammps"
-    log = log_path.read_text() if log_path.exists() else ""
-    if proc.returncode != 0:
-        errors = [ln for ln in (log + proc.stdout + proc.stderr).splitlines()
-                  if "ERROR" in ln or "error while loading" in ln]
-        detail = errors[-1].strip() if errors else (proc.stderr.strip()[-300:] or "no output")
-        raise LammpsFailed(f"LAMMPS exited with status {proc.returncode}: {detail}")
-    return log
+    """Run ``script`` with LAMMPS in ``workdir`` (:func:`dem_edu.lammps.runner.run_lmp`, one
+    process, one thread); return the text of its log file."""
+    return _run_lmp(script, workdir, timeout_s=timeout_s)
 
 
 _LOOP = re.compile(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", re.M)
@@ -385,11 +341,7 @@ _SECTION = re.compile(r"^(Pair|Neigh|Comm|Output|Modify|Other)\s*\|.*\|\s*(\S+)\
 
 def _demedu_line(log: str, tag: str) -> dict[str, float]:
     """The ``key value`` pairs of the last ``DEMEDU <tag> ...`` line of the log."""
-    found = re.findall(rf"^DEMEDU {tag} (.+)$", log, re.M)
-    if not found:
-        raise LammpsFailed(f"the LAMMPS log has no 'DEMEDU {tag}' line")
-    words = found[-1].split()
-    return {k: float(v) for k, v in zip(words[::2], words[1::2], strict=True)}
+    return demedu_line(log, tag)
 
 
 def _timing(section: str) -> tuple[dict[str, float], int]:
