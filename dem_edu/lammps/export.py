@@ -58,15 +58,20 @@ Walls (``fix wall/gran`` for the classic shapes, ``fix wall/gran/region`` otherw
   along -axis); its belt velocity along one axis: ``shear <axis> v``;
 * another static plane: ``region plane`` (the particles' side is the region's inside);
 * a static :class:`~dem_edu.dem.walls.FinitePlane`: a ``region block`` in the rectangle's own
-  frame, rotated into place, with every face but the rectangle itself open (``open 1`` ...
-  ``open 5``), so particles touch the face and its rim exactly as here; the block's depth
-  behind the face, 2 a_max + skin, keeps the back of the plate untouchable as here;
+  frame, rotated into place (``rotate``, the angle in radians), with every face but the
+  rectangle itself open (``open 1`` ... ``open 5``), so particles touch the face and its rim
+  exactly as here (``tests/test_lammps_runs.py`` compares the forces, to 1e-12);
 * a static, infinitely long :class:`~dem_edu.dem.walls.Cylinder` along a coordinate axis:
   ``region cylinder`` (``side in`` for a drum, ``side out`` for a pulley);
 * refused: a moving finite plane (a belt's top: LAMMPS moves a region's geometry with its
   surface), a moving plane whose velocity is not along one axis, a turning cylinder, a
   cylinder not along an axis, a finite cylinder (LAMMPS's open region cylinder is touched on
   its end rims, dem_edu's ends are open without a rim).
+
+The surfaces agree wherever a particle's centre is on the wall's side. They differ only past
+an overlap as large as the radius: dem_edu pushes a centre that has crossed a plane, or left
+a drum, back with a deep overlap, and never touches a centre behind a finite plate's face;
+LAMMPS does not see the first two and pushes the third out through the back.
 
 Box: periodic axes of the engine's :class:`~dem_edu.dem.neighbors.Box` are periodic with the
 same bounds; the others are shrink-wrapped with a minimum on both sides (``mm``) around the
