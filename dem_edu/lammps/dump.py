@@ -37,7 +37,7 @@ from pathlib import Path
 import numpy as np
 
 from dem_edu.dem.engine import Contacts
-from dem_edu.dem.neighbors import Box
+from dem_edu.dem.neighbors import Box, _minimum_image
 from dem_edu.dem.particles import Particles, particles
 
 __all__ = ["LammpsRun", "META", "Snapshot", "read_dump", "read_run", "snapshot"]
@@ -79,8 +79,7 @@ def read_dump(path) -> list[DumpFrame]:
         rows = lines[head + 1:head + 1 + count]
         if len(rows) < count:
             break
-        values = (np.array([r.split() for r in rows], dtype=float) if count else
-                  np.zeros((0, len(columns))))
+        values = np.array(" ".join(rows).split(), dtype=float).reshape(count, len(columns))
         frames.append(DumpFrame(step=step, columns=columns, values=values))
     return frames
 
@@ -94,15 +93,6 @@ class LammpsRun:
     frames: dict
     contacts: list
     meta: dict = field(default_factory=dict)
-
-
-def _minimum_image(d: np.ndarray, box: Box | None) -> np.ndarray:
-    if box is None:
-        return d
-    for ax in np.flatnonzero(box.periodic):
-        L = float(box.length[ax])
-        d[:, ax] -= L * np.round(d[:, ax] / L)
-    return d
 
 
 def _box(meta: dict) -> Box | None:
@@ -126,7 +116,8 @@ def _pairs(frame: DumpFrame | None, x: np.ndarray, a: np.ndarray, box: Box | Non
     _, keep = np.unique(ids[:, 0] * (x.shape[0] + 1) + ids[:, 1], return_index=True)
     ids, f = ids[keep], f[keep]
     i, j = ids[:, 0], ids[:, 1]
-    branch = _minimum_image(x[i] - x[j], box)
+    branch = x[i] - x[j]
+    _minimum_image(branch[:, :box.dim] if box is not None else branch, box)
     delta = a[i] + a[j] - np.linalg.norm(branch, axis=1)
     touching = delta > 0.0
     return i[touching], j[touching], f[touching], branch[touching], delta[touching]

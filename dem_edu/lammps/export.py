@@ -183,16 +183,14 @@ _STIFFNESS_WHY = (" (a stiffness k ∝ m* comes from a fixed contact time with p
 
 
 def _damping_words(gamma, m_star, where: str) -> tuple[str, float, float]:
-    """(LAMMPS damping model, its coefficient, the coefficient per unit m* or None)."""
+    """(LAMMPS damping model, its coefficient, the coefficient per unit m* or NaN)."""
     g = np.asarray(gamma, dtype=float).ravel()
     if np.all(g == 0.0):
         return "mass_velocity", 0.0, 0.0
-    m = np.broadcast_to(np.asarray(m_star, dtype=float).ravel(), g.shape) if g.size > 1 else (
-        np.asarray(m_star, dtype=float).ravel())
-    per_mass = g / m
+    per_mass = g / np.asarray(m_star, dtype=float).ravel()
     if np.ptp(per_mass) <= UNIFORM * np.max(np.abs(per_mass)):
         return "mass_velocity", float(np.mean(per_mass)), float(np.mean(per_mass))
-    if np.size(g) == 1 or np.ptp(g) <= UNIFORM * np.max(np.abs(g)):
+    if np.ptp(g) <= UNIFORM * np.max(np.abs(g)):
         return "velocity", float(np.mean(g)), math.nan
     raise Inexpressible(f"{where}: the normal damping gamma differs between the pairs and is "
                         "not proportional to m* either; LAMMPS's damping is one value "
@@ -344,15 +342,6 @@ def _pair_info(sim: Simulation, a: np.ndarray, b: np.ndarray) -> PairInfo:
     return PairInfo(i=i, j=j, species_i=p.species[i], species_j=p.species[j],
                     radius_i=p.radius[i], radius_j=p.radius[j], mass_i=p.mass[i],
                     mass_j=p.mass[j], R_star=R, m_star=m)
-
-
-def _wall_info(sim: Simulation, idx: np.ndarray, wall: int) -> PairInfo:
-    p = sim.particles
-    inf = np.full(idx.size, np.inf)
-    return PairInfo(i=idx, j=np.full(idx.size, -1), species_i=p.species[idx],
-                    species_j=np.full(idx.size, -1), radius_i=p.radius[idx], radius_j=inf,
-                    mass_i=p.mass[idx], mass_j=inf, R_star=p.radius[idx], m_star=p.mass[idx],
-                    wall=wall)
 
 
 # --------------------------------------------------------------------------------------------
@@ -555,7 +544,7 @@ def translate(sim: Simulation, n_steps: int, *, every: int = 100, title: str = "
     for k, wall in enumerate(sim.walls):
         words = None
         for s in species:
-            info = _wall_info(sim, _extremes(sim, int(s)), k)
+            info = sim._wall_info(_extremes(sim, int(s)), k)   # the engine's own
             law = _law(_model_for(sim._wall_specs[k], info), info,
                        f"wall {k} ({type(wall).__name__})")
             if words is not None and law.words != words.words:
