@@ -21,28 +21,31 @@ from dem_edu.errors import require_output_file, require_output_folder
 from dem_edu.grading.registry import GraderError, load_checks, register_lesson
 from dem_edu.grading.safe import safe_line
 
-__all__ = ["register"]
+__all__ = ["jobs", "register", "seconds"]
 
 EXIT_GRADER = 1
 
 
-def _seconds(text: str) -> float:
+def seconds(text: str, flag: str = "--timeout") -> float:
+    """A time limit [s] given as ``flag``: a finite number > 0 (``ArgumentTypeError`` naming
+    the flag otherwise; the pytest plugin reuses it for ``--dem-edu-timeout``)."""
     try:
         value = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"--timeout = {text!r}: not a number") from None
+        raise argparse.ArgumentTypeError(f"{flag} = {text!r}: not a number") from None
     if not math.isfinite(value) or value <= 0:
-        raise argparse.ArgumentTypeError(f"--timeout = {text}: must be a number of seconds > 0")
+        raise argparse.ArgumentTypeError(f"{flag} = {text}: must be a number of seconds > 0")
     return value
 
 
-def _jobs(text: str) -> int:
+def jobs(text: str, flag: str = "--jobs") -> int:
+    """A worker count given as ``flag``: an integer >= 1."""
     try:
         value = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"--jobs = {text!r}: not an integer") from None
+        raise argparse.ArgumentTypeError(f"{flag} = {text!r}: not an integer") from None
     if value < 1:
-        raise argparse.ArgumentTypeError(f"--jobs = {text}: must be an integer >= 1")
+        raise argparse.ArgumentTypeError(f"{flag} = {text}: must be an integer >= 1")
     return value
 
 
@@ -90,7 +93,7 @@ def _grader_failure(message: str) -> int:
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--format", choices=["table", "json"], default="table",
                    help="output: a table for people (default) or JSON")
-    p.add_argument("--timeout", type=_seconds, default=None, metavar="SECONDS",
+    p.add_argument("--timeout", type=seconds, default=None, metavar="SECONDS",
                    help="time limit per call of a student function, replacing each "
                         "exercise's own (default: the exercise's, usually 10 s)")
     p.add_argument("--lesson", type=_lesson, default=None, metavar="NN",
@@ -203,7 +206,7 @@ def register(sub) -> None:
                                    "runs in a separate, time-limited process.")
     p.add_argument("notebook", metavar="NOTEBOOK")
     _common(p)
-    p.add_argument("--jobs", type=_jobs, default=None, help="exercises graded in parallel")
+    p.add_argument("--jobs", type=jobs, default=None, help="exercises graded in parallel")
     p.set_defaults(func=_cmd_check)
 
     g = sub.add_parser("grade", help="grade a class's submissions into a CSV report",
@@ -224,7 +227,7 @@ def register(sub) -> None:
                         "(created if needed): per check PASS/FAIL, points and message, hints "
                         "deducted, total")
     _common(g)
-    g.add_argument("--jobs", type=_jobs, default=None,
+    g.add_argument("--jobs", type=jobs, default=None,
                    help="worker processes at a time (default: the CPUs available)")
     g.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
     g.set_defaults(func=_cmd_grade)

@@ -35,7 +35,7 @@ from dem_edu.grading.sandbox import protections_note, run_calls
 from dem_edu.grading.student import format_check
 
 __all__ = ["COMMON_ALIASES", "check", "default_jobs", "explain_name_error", "grade_notebook",
-           "grade_notebooks", "grade_source", "hint_deductions"]
+           "grade_notebooks", "grade_source", "hint_deductions", "note_protections"]
 
 #: names a notebook usually imports: a NameError for one of them is explained even when the
 #: notebook defining it is not at hand (the in-notebook ``check``)
@@ -165,18 +165,25 @@ def _plan(path: str, lesson: str | None, checks: dict[str, LessonChecks]):
 _NOTED: list[str] = []
 
 
-def _note_protections() -> None:
-    """Say once per process, on stderr, which protections grading lacks here (none inside
-    the sandbox); with ``DEM_EDU_SANDBOX=required`` and no sandbox, a :class:`GraderError`."""
+def _say_stderr(note: str) -> None:
+    print(f"dem-edu: note: {note}", file=sys.stderr, flush=True)
+
+
+def note_protections(say: Callable[[str], None] | None = _say_stderr) -> str | None:
+    """The protections grading lacks here (:func:`dem_edu.grading.sandbox.protections_note`;
+    None inside the sandbox), handed to ``say`` once per process: by default a line on stderr,
+    which the pytest plugin replaces by its summary (``say=None``). With
+    ``DEM_EDU_SANDBOX=required`` and no sandbox, a :class:`GraderError`."""
     if _NOTED:
-        return
+        return _NOTED[0] or None
     try:
         note = protections_note()
     except RuntimeError as exc:
         raise GraderError(str(exc)) from None
     _NOTED.append(note or "")
-    if note:
-        print(f"dem-edu: note: {note}", file=sys.stderr, flush=True)
+    if note and say is not None:
+        say(note)
+    return note
 
 
 def grade_notebooks(paths: Sequence[str | os.PathLike], *, lesson: str | None = None,
@@ -198,7 +205,7 @@ def grade_notebooks(paths: Sequence[str | os.PathLike], *, lesson: str | None = 
                                   not isinstance(hint_cost, (int, float)) or
                                   not (0 <= hint_cost < math.inf)):
         raise ValueError(f"hint_cost = {hint_cost!r} must be a number of points >= 0")
-    _note_protections()
+    note_protections()
     paths = [str(p) for p in paths]
     checks: dict[str, LessonChecks] = {}
     plans = [_plan(p, lesson, checks) for p in paths]
