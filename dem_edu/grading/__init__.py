@@ -28,6 +28,8 @@ For instructors
         # wide: submission (file stem), one column per exercise, total; one .md per submission
     dem-edu grade submissions/ --checks instructor_checks/   # hidden checks: each module
         # REPLACES the shipped checks of its lesson (extend the shipped EXERCISES to add)
+    pytest --dem-edu submission/ --junitxml=dem-edu.xml      # classroom CI: each check one
+        # pytest item NN.exercise/check, points in its properties (dem_edu.pytest_plugin)
 
 The full instructor guide is ``docs/instructor_guide.md``.
 
