@@ -244,3 +244,14 @@ def test_without_the_option_the_plugin_is_loaded_and_does_nothing(tmp_path):
     loaded = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
                             check=True).stdout.strip()
     assert loaded == "[]"
+
+
+def test_a_required_sandbox_that_is_missing_is_a_usage_error_before_any_grading(tmp_path):
+    shutil.copy(NOTEBOOK, tmp_path / NOTEBOOK.name)
+    empty = tmp_path / "bin"                  # a PATH without bwrap
+    empty.mkdir()
+    done = _run(tmp_path, ["pytest", "--dem-edu"], PATH=str(empty), DEM_EDU_SANDBOX="required")
+    lines = [line for line in done.stderr.splitlines() if line.strip()]
+    assert done.returncode == 4 and len(lines) == 1, done.stdout + done.stderr
+    assert "DEM_EDU_SANDBOX=required" in lines[0] and "bwrap" in lines[0]
+    assert "passed" not in done.stdout and "failed" not in done.stdout
