@@ -18,6 +18,8 @@ import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import pytest
+
 from dem_edu.grading import load_lesson, release
 from dem_edu.grading.notebook import read_notebook, replace_exercise_source, write_notebook
 from dem_edu.grading.testing import wrong_answers
@@ -82,37 +84,32 @@ def test_the_guide_has_the_recipe_a_workflow_that_installs_and_runs_pytest_dem_e
     assert "formative" in text and "dem-edu grade" in text
 
 
-def test_the_recipe_passes_every_check_of_an_instructor_notebook(tmp_path):
-    shutil.copy(NOTEBOOK, tmp_path / NOTEBOOK.name)
+@pytest.mark.parametrize("version", ["instructor", "released"])
+def test_the_recipe_on_an_instructor_notebook_passes_all_and_on_a_released_one_fails_all(
+        tmp_path, version):
+    """Instructor: every check passes, full points. Released: every check fails with the
+    stub's NotImplementedError named, zero points."""
+    if version == "instructor":
+        shutil.copy(NOTEBOOK, tmp_path / NOTEBOOK.name)
+    else:
+        release(NOTEBOOK, tmp_path)
+    solved = version == "instructor"
     done = _run(tmp_path, RECIPE)
-    assert done.returncode == 0, done.stdout + done.stderr
+    assert done.returncode == (0 if solved else 1), done.stdout + done.stderr
     cases = _junit(tmp_path, RECIPE)
     want = _checks(LESSON)
     assert {name for _, name in cases} == set(want)
     for (_, name), case in cases.items():
-        assert case["failure"] is None, (name, case["failure"])
+        if solved:
+            assert case["failure"] is None, (name, case["failure"])
+        else:
+            assert case["failure"] is not None and "NotImplementedError" in case["failure"], name
         assert case["props"]["max_points"] == want[name]
-        assert case["props"]["points"] == want[name]
+        assert case["props"]["points"] == (want[name] if solved else 0)
     total = load_lesson(LESSON).max_score
-    assert f"dem-edu score: {total:g}/{total:g} points, {len(want)} of {len(want)} checks " \
+    score, passed = (total, len(want)) if solved else (0, 0)
+    assert f"dem-edu score: {score:g}/{total:g} points, {passed} of {len(want)} checks " \
            f"passed" in done.stdout
-    assert "Traceback" not in done.stdout + done.stderr
-
-
-def test_the_recipe_fails_every_check_of_a_released_notebook_naming_not_implemented(tmp_path):
-    student = tmp_path / "student"
-    student.mkdir()
-    release(NOTEBOOK, student)
-    done = _run(student, RECIPE)
-    assert done.returncode == 1, done.stdout + done.stderr
-    cases = _junit(student, RECIPE)
-    want = _checks(LESSON)
-    assert {name for _, name in cases} == set(want)
-    for (_, name), case in cases.items():
-        assert case["failure"] is not None and "NotImplementedError" in case["failure"], name
-        assert case["props"]["points"] == 0 and case["props"]["max_points"] == want[name]
-    total = load_lesson(LESSON).max_score
-    assert f"dem-edu score: 0/{total:g} points, 0 of {len(want)} checks passed" in done.stdout
     assert "Traceback" not in done.stdout + done.stderr
 
 
@@ -255,3 +252,27 @@ def test_a_required_sandbox_that_is_missing_is_a_usage_error_before_any_grading(
     assert done.returncode == 4 and len(lines) == 1, done.stdout + done.stderr
     assert "DEM_EDU_SANDBOX=required" in lines[0] and "bwrap" in lines[0]
     assert "passed" not in done.stdout and "failed" not in done.stdout
+
+
+def test_hints_shown_cost_their_points_in_the_score_and_the_report(tmp_path):
+    """Two hints of the first exercise left in the outputs at 0.5 points each: -1 point in the
+    summary and one ``hint_points`` of -1 on one item of that exercise (the check module's
+    rule: a deduction never takes an exercise below 0, which full marks do not reach here)."""
+    nb = read_notebook(NOTEBOOK)
+    exercise = next(iter(load_lesson(LESSON).exercises.values()))
+    data = json.loads(json.dumps(nb.data))
+    data["metadata"]["dem_edu"]["hint_cost"] = 0.5
+    shown = "".join(f"Hint {k} of {len(exercise.hints)} for {exercise.id}: ...\n"
+                    for k in (1, 2))
+    data["cells"][nb.find_exercise(exercise.id).index + 1]["outputs"] = [
+        {"output_type": "stream", "name": "stdout", "text": [shown]}]
+    write_notebook(data, tmp_path / "hinted.ipynb")
+    done = _run(tmp_path, RECIPE)
+    assert done.returncode == 0, done.stdout + done.stderr
+    cases = _junit(tmp_path, RECIPE)
+    hints = {name: c["props"]["hint_points"] for (_, name), c in cases.items()
+             if "hint_points" in c["props"]}
+    assert list(hints.values()) == [-1.0] and next(iter(hints)).startswith(exercise.id + "/")
+    total = load_lesson(LESSON).max_score
+    assert f"hinted.ipynb: {total - 1:g}/{total:g} points" in done.stdout
+    assert f"dem-edu score: {total - 1:g}/{total:g} points" in done.stdout
