@@ -20,6 +20,7 @@ import pytest
 from dem_edu.contact.model import ContactModel
 from dem_edu.contact.normal import LinearNormal
 from dem_edu.contact.parameters import linear_from_restitution
+from dem_edu.contact.tangential import TangentialFriction
 from dem_edu.dem import measure
 from dem_edu.dem.engine import Simulation
 from dem_edu.dem.output import run
@@ -68,6 +69,50 @@ def test_head_on_collision_restitution_and_contact_time(tmp_path):
     assert abs(theirs.e / ours.e - 1.0) <= 2e-3, (theirs, ours)
     assert abs(theirs.t_c / ours.t_c - 1.0) <= 2e-3, (theirs, ours)
     assert abs(theirs.steps_per_contact - 500.0) <= 2.0
+
+
+def _load_integrals(e: float) -> tuple[float, float]:
+    """∫max(F_n, 0)dt / ∫F_n dt and ∫|F_n|dt / ∫F_n dt over one contact of the damped linear
+    oscillator of restitution ``e`` (closed-form δ(t), quadrature; the contact ends at δ = 0,
+    t = π/ω_d)."""
+    ln_e = math.log(e)
+    zeta = -ln_e / math.sqrt(math.pi**2 + ln_e**2)
+    w_d = math.sqrt(1.0 - zeta**2)                        # ω0 = 1
+    t = np.linspace(0.0, math.pi / w_d, 400_001)
+    decay = np.exp(-zeta * t)
+    delta = decay * np.sin(w_d * t) / w_d
+    rate = decay * (np.cos(w_d * t) - zeta / w_d * np.sin(w_d * t))
+    F = delta + 2.0 * zeta * rate                         # k δ + γ δ' per unit m ω0²
+    total = np.trapezoid(F, t)
+    return (float(np.trapezoid(np.maximum(F, 0.0), t) / total),
+            float(np.trapezoid(np.abs(F), t) / total))
+
+
+def test_sliding_impact_friction_impulse_follows_each_codes_coulomb_load(tmp_path):
+    """A sphere sliding fast onto a plane (e = 0.5, μ = 0.3, |v_t| = 250 |v_n|: it slides all
+    through the contact). Impulse theory: the tangential impulse is μ times the impulse of the
+    Coulomb load, so Δv_t / (μ Δv_n) is ∫load/∫F_n, with load = max(F_n, 0) in dem_edu and
+    |F_n| in LAMMPS (the export's notes say so). Each code is within 0.2 % of its own integral;
+    the two differ by the 3.2 % of the attractive dashpot tail."""
+    e, t_c, mu = 0.5, 2.6e-4, 0.3
+    lin = linear_from_restitution(e, t_c, M)
+    v_n, v_t = 0.02, 5.0
+    p = particles(np.array([[0.0, 0.0, D / 2 + 1e-3 * D]]), D / 2, density=RHO,
+                  v=np.array([[v_t, 0.0, -v_n]]))
+    model = ContactModel(lin.law, tangential=TangentialFriction(k=2 / 7 * lin.law.k, mu_s=mu))
+    sim = Simulation(p, model, walls=[Plane((0.0, 0.0, 0.0), (0.0, 0.0, 1.0))], dt=t_c / 500)
+    steps = int(2.5 * t_c / sim.dt)
+    ex = export(sim, tmp_path / "slide", steps, every=steps)
+    assert any("|F_n| in LAMMPS" in note for note in ex.translation.notes)
+    run_lmp(None, ex.folder, timeout_s=600)
+    c_max, c_abs = _load_integrals(e)
+    assert abs(c_abs / c_max - 1.0 - 0.032) <= 0.001         # the integrals themselves
+    for frames, want in ((read_run(ex.folder).frames, c_abs),
+                         (run(sim, steps, every=steps).frames, c_max)):
+        v = np.asarray(frames["v"])[:, 0]
+        dv_n, dv_t = v[-1, 2] - v[0, 2], v[-1, 0] - v[0, 0]
+        assert abs(v[-1, 2] / v_n - e) <= 2e-3 * e                 # the normal rebound
+        assert abs(-dv_t / (mu * dv_n) / want - 1.0) <= 2e-3, (want, dv_t, dv_n)
 
 
 def _near(rng, wall, a):

@@ -34,6 +34,16 @@ dem_edu                            LAMMPS
                                    each coefficient takes its powers of R*
 =================================  ===========================================================
 
+**The Coulomb load differs where the dashpot pulls.** The limits of the tangential, rolling
+and twisting springs multiply μ by the normal load: max(F_n, 0) here
+(:func:`dem_edu.contact.model.coulomb_load`), |F_n| in LAMMPS (``gran/hooke/history`` and
+``granular`` alike), damping included in both. They differ only while the dashpot makes F_n
+attractive, at the end of a damped contact: a gross-sliding impact's friction impulse is
+μ∫max(F_n, 0)dt here and μ∫|F_n|dt there, 3.2 % more in LAMMPS at e = 0.5 (0.1 % at e = 0.9;
+``tests/test_lammps_runs.py`` measures both against the damped oscillator's integrals).
+``clip="attractive"`` (``limit_damping``) keeps F_n >= 0 and removes the difference. The
+export says so in ``notes.txt`` and goes ahead.
+
 When the particle pairs have only ``LinearNormal`` with η per unit effective mass and
 ``TangentialFriction`` with γ_t/m* the same for every pair, one atom type and no limit,
 the script uses the classic ``pair_style gran/hooke/history k_n k_t γ_n γ_t μ 1`` (the same
@@ -306,6 +316,12 @@ def _law(model, info: PairInfo, where: str) -> _Law:
     if limit:
         words += " limit_damping"
         notes.append(f"{where}: clip='attractive' -> limit_damping")
+    elif np.any(gamma_n > 0.0) and (t is not None or r is not None or o is not None):
+        notes.append(f"{where}: the Coulomb limits take max(F_n, 0) in dem_edu and |F_n| in "
+                     "LAMMPS, damping included: they differ while the dashpot makes F_n "
+                     "attractive at the end of a contact (a sliding impact's friction impulse: "
+                     "3.2 % more in LAMMPS at e = 0.5); clip='attractive' removes the "
+                     "difference")
     return _Law(words=words, classic=classic, notes=tuple(notes))
 
 
