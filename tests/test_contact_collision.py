@@ -251,6 +251,17 @@ def test_bad_input(kwargs, match):
     (dict(model="hertz", youngs=1e9, poisson=0.6), "poisson = 0.6"),
     (dict(model="linear", radius=1e300), "^radius = 1e[+]?300"),
     (dict(model="linear", radius=1e-300), "^radius = 1e-300"),
+    # a keyword the model would ignore is refused, naming it and the model
+    (dict(model="linear", k1=1e4), "^k1 = 10000.0 is not used by model = 'linear'"),
+    (dict(model="linear", youngs=1e9), "^youngs = 1000000000.0 is not used by model = 'linear'"),
+    (dict(model="hertz", youngs=1e9, poisson=0.3, stiffness=1e4),
+     "^stiffness = 10000.0 is not used by model = 'hertz'"),
+    (dict(model="plastic", k1=1e4, kp=2e4, restitution=0.5),
+     "^restitution = 0.5 is not used by model = 'plastic'.*k1 and kp"),
+    (dict(model="plastic", k1=1e4, kp=2e4, clip="attractive"),
+     "^clip = 'attractive' is not used by model = 'plastic'"),
+    (dict(model="hertz", youngs=1e9, poisson=0.3, phi_f=0.1),
+     "^phi_f = 0.1 is not used by model = 'hertz'"),
 ])
 def test_collision_model_bad_input(kwargs, match):
     kwargs = dict(radius=A) | kwargs

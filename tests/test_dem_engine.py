@@ -26,15 +26,14 @@ MASS = 4.0 / 3.0 * math.pi * A**3 * RHO
 
 
 @pytest.mark.parametrize("law, extra", [
-    ("linear", {}),
-    ("hertz", dict(youngs=7e10, poisson=0.25)),
+    ("linear", dict(restitution=0.6)),
+    ("hertz", dict(restitution=0.6, youngs=7e10, poisson=0.25)),
     ("plastic", dict(k1=1e4, kp=5e4, kc=1e3)),
 ])
 @pytest.mark.parametrize("target", ["sphere", "wall"])
 def test_two_particles_reproduce_the_collision_driver(law, extra, target):
     speed, angle, spin = 0.5, 30.0, 50.0
-    model = collision_model(law, radius=A, density=RHO, target=target, restitution=0.6,
-                            friction=0.3, **extra)
+    model = collision_model(law, radius=A, density=RHO, target=target, friction=0.3, **extra)
     ref = collide(model, target=target, radius=A, density=RHO, speed=speed, angle=angle,
                   spin=spin, youngs=extra.get("youngs"), poisson=extra.get("poisson"))
     th = math.radians(angle)

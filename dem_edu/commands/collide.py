@@ -4,7 +4,8 @@
 contact model with :func:`dem_edu.contact.collision.collision_model`, runs
 :func:`dem_edu.contact.collision.collide` and prints a report (``--format json``: one object).
 Before any work: an option the chosen ``--model`` does not use is refused, naming both
-(``--restitution`` with ``--model plastic``; the table ``USED_BY``), and so is a ``--plot``
+(``--restitution`` with ``--model plastic``; the table
+:data:`dem_edu.contact.collision.USED_BY`), and so is a ``--plot``
 path that cannot be written or whose type matplotlib cannot write. A user mistake or a
 refusal (a parameter out of range, Δt beyond the critical value without ``--allow-unstable``,
 a run beyond the budget) raises ``ValueError``, a diverged or unphysical run
@@ -22,6 +23,7 @@ from dem_edu.cli import add_budget_options, budget_from, flags_for, number
 from dem_edu.contact.collision import (
     MODELS,
     TANGENTIAL_MODELS,
+    USED_BY,
     OverlapScaleError,
     check_speed,
     collide,
@@ -30,7 +32,7 @@ from dem_edu.contact.collision import (
 from dem_edu.errors import require_output_file
 from dem_edu.integrate import METHODS
 
-__all__ = ["USED_BY", "plot_suffixes", "register", "report"]
+__all__ = ["plot_suffixes", "register", "report"]
 
 _HELP = """\
 Run one collision of two spheres (or a sphere and a rigid flat wall) and print its
@@ -57,22 +59,6 @@ plastic); giving it with another --model is refused, as are --tangential and
 memory or time exceeds the budget (--max-memory, --max-seconds), and a result that is not
 physical (restitution above 1, a contact never seen, spheres passing through each other) is
 an error (exit status 3) unless --allow-unstable."""
-
-#: The normal laws that use each material option, and what the others use instead (an
-#: option given with another ``--model`` would be ignored, so it is refused).
-USED_BY: dict[str, tuple[tuple[str, ...], str]] = {
-    "restitution": (("linear", "hertz"), "Luding's law has no dashpot: its restitution "
-                                         "follows from --k1 and --kp"),
-    "clip": (("linear", "hertz"), "Luding's law has no dashpot whose pull could be clipped"),
-    "stiffness": (("linear",), "only the linear spring takes a stiffness"),
-    "contact_time": (("linear",), "only the linear spring is set by its contact time"),
-    "youngs": (("hertz",), "only the Hertz law takes a Young's modulus"),
-    "poisson": (("hertz",), "only the Hertz law takes a Poisson's ratio"),
-    "k1": (("plastic",), "it is a stiffness of Luding's law"),
-    "kp": (("plastic",), "it is a stiffness of Luding's law"),
-    "kc": (("plastic",), "it is the adhesion stiffness of Luding's law"),
-    "phi_f": (("plastic",), "it is the flow limit of Luding's law"),
-}
 
 #: The defaults of the options that default to "not given" (so that giving one is seen).
 _DEFAULTS = {"restitution": 0.5, "clip": "none", "kc": 0.0, "phi_f": 0.05,
@@ -237,13 +223,13 @@ def _cmd_collide(args) -> int:
     sphere = args.target == "sphere"
     v_n = args.speed * math.cos(math.radians(args.angle)) * (2.0 if sphere else 1.0)
     try:
-        model = collision_model(
+        model = collision_model(       # the options as given: None where left out
             args.model, radius=args.radius, density=args.density, target=args.target,
-            restitution=args.restitution, friction=args.friction,
+            restitution=given["restitution"], friction=args.friction,
             friction_dynamic=args.friction_dynamic, contact_time=args.contact_time,
             stiffness=args.stiffness, youngs=args.youngs, poisson=args.poisson, k1=args.k1,
-            kp=args.kp, kc=args.kc, phi_f=args.phi_f, clip=args.clip,
-            tangential_ratio=args.tangential_ratio, tangential=args.tangential,
+            kp=args.kp, kc=given["kc"], phi_f=given["phi_f"], clip=given["clip"],
+            tangential_ratio=given["tangential_ratio"], tangential=args.tangential,
             speed=v_n if 0.0 <= args.angle < 90.0 and v_n > 0.0 else None)
     except OverlapScaleError as exc:      # judged at the relative normal speed: name --speed
         raise ValueError(f"speed = {args.speed!r}, {exc}") from None

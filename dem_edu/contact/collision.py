@@ -115,6 +115,7 @@ __all__ = [
     "stored_energy",
     "MODELS",
     "TANGENTIAL_MODELS",
+    "USED_BY",
 ]
 
 #: Normal laws :func:`collision_model` builds.
@@ -123,6 +124,23 @@ MODELS = ("linear", "hertz", "plastic")
 #: Tangential springs :func:`collision_model` builds: linear k_t (default for linear and
 #: plastic) or Mindlin's k_t = 8G*a (default for hertz).
 TANGENTIAL_MODELS = ("linear", "mindlin")
+
+#: The normal laws that use each material keyword of :func:`collision_model`, and why the others
+#: do not: a keyword given with another model would be ignored, so it is refused (the
+#: ``collide`` command refuses its flags from the same table).
+USED_BY: dict[str, tuple[tuple[str, ...], str]] = {
+    "restitution": (("linear", "hertz"), "Luding's law has no dashpot: its restitution "
+                                         "follows from k1 and kp"),
+    "clip": (("linear", "hertz"), "Luding's law has no dashpot whose pull could be clipped"),
+    "stiffness": (("linear",), "only the linear spring takes a stiffness"),
+    "contact_time": (("linear",), "only the linear spring is set by its contact time"),
+    "youngs": (("hertz",), "only the Hertz law takes a Young's modulus"),
+    "poisson": (("hertz",), "only the Hertz law takes a Poisson's ratio"),
+    "k1": (("plastic",), "it is a stiffness of Luding's law"),
+    "kp": (("plastic",), "it is a stiffness of Luding's law"),
+    "kc": (("plastic",), "it is the adhesion stiffness of Luding's law"),
+    "phi_f": (("plastic",), "it is the flow limit of Luding's law"),
+}
 
 _AXIS = 1      # the spin axis (y), normal to the plane of incidence x-z
 _N = 2         # the contact normal (z)
@@ -590,24 +608,31 @@ def _check_result(res: CollisionResult, radius: float, allow_unstable: bool) -> 
 # --------------------------------------------------------------------------------------------
 
 def collision_model(model: str = "linear", *, radius: float, density: float,
-                    target: str = "sphere", restitution: float = 0.5, friction: float = 0.0,
-                    friction_dynamic: float | None = None, contact_time: float | None = None,
-                    stiffness: float | None = None, youngs: float | None = None,
-                    poisson: float | None = None, k1: float | None = None,
-                    kp: float | None = None, kc: float = 0.0, phi_f: float = 0.05,
-                    clip: str = "none", tangential_ratio: float = 2.0 / 7.0,
+                    target: str = "sphere", restitution: float | None = None,
+                    friction: float = 0.0, friction_dynamic: float | None = None,
+                    contact_time: float | None = None, stiffness: float | None = None,
+                    youngs: float | None = None, poisson: float | None = None,
+                    k1: float | None = None, kp: float | None = None, kc: float | None = None,
+                    phi_f: float | None = None, clip: str | None = None,
+                    tangential_ratio: float | None = None,
                     radius_j: float | None = None, density_j: float | None = None,
                     speed: float | None = None, tangential: str | None = None
                     ) -> ContactModel:
     r"""A :class:`ContactModel` from physical inputs, via :mod:`dem_edu.contact.parameters`.
 
-    * ``"linear"``: k and γ from e = ``restitution`` ∈ (0, 1] and ``contact_time`` t_c [s]
+    * ``"linear"``: k and γ from e = ``restitution`` ∈ (0, 1] (default 0.5) and
+      ``contact_time`` t_c [s]
       (:func:`~dem_edu.contact.parameters.linear_from_restitution`) or ``stiffness`` k [N/m]
       (:func:`~dem_edu.contact.parameters.linear_from_stiffness`); default t_c = 1e-4 s.
     * ``"hertz"``: E* from ``youngs`` E [Pa] and ``poisson`` ν ∈ (-1, 0.5), α from e
       (:func:`~dem_edu.contact.parameters.hertz_from_restitution`).
-    * ``"plastic"``: Luding's law with ``k1`` [N/m], ``kp`` >= k1 [N/m], ``kc`` [N/m],
-      ``phi_f`` [-] (no dashpot: its dissipation is the plastic hysteresis).
+    * ``"plastic"``: Luding's law with ``k1`` [N/m], ``kp`` >= k1 [N/m], ``kc`` [N/m]
+      (default 0), ``phi_f`` [-] (default 0.05) (no dashpot: its dissipation is the plastic
+      hysteresis).
+
+    ``clip`` (default ``"none"``) applies to the dashpots of ``"linear"`` and ``"hertz"``. A
+    keyword the chosen model does not use (``k1`` with ``"linear"``, ``restitution`` with
+    ``"plastic"``: the table :data:`USED_BY`) is refused by name, not ignored.
 
     ``friction`` μ_s >= 0 adds a tangential spring-slider
     (:class:`~dem_edu.contact.tangential.TangentialFriction`) with μ_d = ``friction_dynamic``
@@ -626,6 +651,19 @@ def collision_model(model: str = "linear", *, radius: float, density: float,
     radius and above the round-off of the positions (the error names the law's inputs).
     """
     model = require_choice("model", model, MODELS)
+    given = dict(restitution=restitution, clip=clip, stiffness=stiffness,
+                 contact_time=contact_time, youngs=youngs, poisson=poisson, k1=k1, kp=kp, kc=kc,
+                 phi_f=phi_f)
+    for name, (models, why) in USED_BY.items():
+        if given[name] is not None and model not in models:
+            uses = " or ".join(f"model = {m!r}" for m in models)
+            raise ValueError(f"{name} = {given[name]!r} is not used by model = {model!r}: {why} "
+                             f"(it is used with {uses}); leave {name} out")
+    restitution = 0.5 if restitution is None else restitution
+    clip = "none" if clip is None else clip
+    kc = 0.0 if kc is None else kc
+    phi_f = 0.05 if phi_f is None else phi_f
+    tangential_ratio = 2.0 / 7.0 if tangential_ratio is None else tangential_ratio
     pair = pair_properties(radius, density, youngs=youngs, poisson=poisson, target=target,
                            radius_j=radius_j, density_j=density_j)
     # every input by the name it was given here (the helpers below name their own symbols)
