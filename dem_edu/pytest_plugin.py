@@ -151,6 +151,9 @@ class _Grading:
 
     def pytest_terminal_summary(self, terminalreporter) -> None:
         tr = terminalreporter
+        listing = tr.config.option.collectonly          # the items listed are the report
+        if listing and not (self.scratch or self.note):
+            return
         tr.write_sep("=", "dem-edu")
         for path in self.scratch:
             tr.write_line(f"not graded: {path} (not a lesson notebook: no dem_edu lesson id and "
@@ -166,10 +169,10 @@ class _Grading:
         top = sum(t["max_points"] for t in self.notebooks.values())
         passed = sum(t["passed"] for t in self.notebooks.values())
         rest = f"; {collected - run} of {collected} not run" if collected > run else ""
-        if run:
+        if run and not listing:
             tr.write_line(f"dem-edu score: {points:g}/{top:g} points, {passed} of {run} checks "
                           f"passed{rest}", bold=True, green=passed == run, red=passed < run)
-        else:
+        elif not listing:
             tr.write_line("dem-edu score: no check ran", bold=True, red=True)
         if self.note:
             tr.write_line(f"dem-edu: note: {self.note}", yellow=True)
