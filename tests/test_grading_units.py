@@ -310,3 +310,22 @@ def test_json_and_table_reports():
     assert isinstance(json.loads(to_json(RESULTS)), list)
     table = format_table(RESULTS[0])
     assert "total: 2.5/3" in table and "FAIL" in table and "pass" in table
+
+
+def test_the_grading_process_parses_only_behind_the_lock():
+    """CPython 3.11's ast.parse is not thread-safe (:mod:`dem_edu.grading.parsing`) and the
+    grader parses in a thread pool: no grading module calls it but ``parsing.parse``."""
+    import ast
+    import pathlib
+
+    import dem_edu.grading
+
+    def calls(path):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        return sum(isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                   and node.func.attr == "parse" and isinstance(node.func.value, ast.Name)
+                   and node.func.value.id == "ast" for node in ast.walk(tree))
+
+    found = {p.name: calls(p) for p in pathlib.Path(dem_edu.grading.__file__).parent.glob("*.py")}
+    assert found.pop("parsing.py") == 1
+    assert not {name: n for name, n in found.items() if n}

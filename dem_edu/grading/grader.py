@@ -28,6 +28,7 @@ from dem_edu.grading.notebook import (
     read_notebook,
     runnable_source,
 )
+from dem_edu.grading.parsing import parse
 from dem_edu.grading.registry import GraderError, LessonChecks, NoChecks, load_lesson
 from dem_edu.grading.report import SubmissionResult
 from dem_edu.grading.safe import safe_line
@@ -285,7 +286,7 @@ def _is_released_stub(func, exercise_id: str) -> bool:
     docstring) is ``from dem_edu.grading import Unsolved`` and ``raise Unsolved("<id>")``, so
     every call raises and nothing needs to run."""
     try:
-        tree = ast.parse(textwrap.dedent(inspect.getsource(func)))
+        tree = parse(textwrap.dedent(inspect.getsource(func)))
     except (OSError, TypeError, SyntaxError):
         return False
     if len(tree.body) != 1 or not isinstance(tree.body[0], ast.FunctionDef):
@@ -320,7 +321,7 @@ def _function_source(func) -> str | None:
     if not os.path.isfile(filename):     # a notebook cell (IPython keeps it in linecache)
         return text
     try:
-        tree = ast.parse(text)
+        tree = parse(text)
         imports = [ast.get_source_segment(text, node) for node in tree.body
                    if isinstance(node, (ast.Import, ast.ImportFrom))]
         body = textwrap.dedent(inspect.getsource(func))

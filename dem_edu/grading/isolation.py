@@ -37,6 +37,8 @@ import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
+from dem_edu.grading.parsing import parse
+
 __all__ = ["HiddenFunctionError", "PACKAGE_DIR", "TMP_SIZE", "hidden_message",
            "missing_protections", "package_view", "sandbox_argv", "stub_source"]
 
@@ -106,7 +108,7 @@ def _locate(root: Path, dotted: str, depth: int = 0) -> tuple[Path, tuple[str, .
     else:
         return None
     module, qualname = parts[:k], tuple(parts[k:])
-    tree = ast.parse(file.read_text(encoding="utf-8"))
+    tree = parse(file.read_text(encoding="utf-8"))
     if _find_def(tree.body, qualname) is not None:
         return file, qualname
     package = module if file.name == "__init__.py" else module[:-1]
@@ -125,13 +127,13 @@ def _locate(root: Path, dotted: str, depth: int = 0) -> tuple[Path, tuple[str, .
 def stub_source(source: str, stubs: dict[tuple[str, ...], str]) -> str:
     """``source`` with the body of each function ``qualname -> message`` replaced by
     ``raise HiddenFunctionError(message)`` (signature, decorators and docstring kept)."""
-    tree = ast.parse(source)
+    tree = parse(source)
     for qualname, message in stubs.items():
         node = _find_def(tree.body, qualname)
         if node is None:
             continue
         doc = node.body[:1] if ast.get_docstring(node, clean=False) is not None else []
-        node.body = [*doc, *ast.parse(
+        node.body = [*doc, *parse(
             "from dem_edu.grading.isolation import HiddenFunctionError\n"
             f"raise HiddenFunctionError({message!r})\n").body]
     return ast.unparse(tree) + "\n"

@@ -23,6 +23,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from dem_edu.grading.parsing import parse
+
 __all__ = ["BEGIN", "END", "SETUP_TAG", "ExerciseCell", "Notebook", "NotebookError",
            "bound_names", "cell_source", "cell_tags", "function_name", "parse_notebook",
            "read_notebook", "replace_exercise_source", "runnable_source", "write_notebook"]
@@ -74,7 +76,7 @@ def bound_names(source: str) -> dict[str, str]:
     bound by an import, the import that binds it (``"import numpy as np"``), else ``""``.
     A cell with a syntax error binds nothing."""
     try:
-        tree = ast.parse(runnable_source(source))
+        tree = parse(runnable_source(source))
     except (SyntaxError, ValueError):
         return {}
     found: dict[str, str] = {}
@@ -113,7 +115,7 @@ def function_name(source: str, prefer: str | None = None) -> str:
     ``NotebookError`` for a syntax error or a cell without a function.
     """
     try:
-        tree = ast.parse(runnable_source(source))
+        tree = parse(runnable_source(source))
     except SyntaxError as exc:
         raise NotebookError(f"the exercise cell has a syntax error at line {exc.lineno}: "
                             f"{exc.msg}") from None

@@ -40,6 +40,7 @@ from dem_edu.grading.notebook import (
     runnable_source,
     write_notebook,
 )
+from dem_edu.grading.parsing import parse
 
 __all__ = ["RAISES_TAG", "release", "release_data", "strip_solution", "tag_unsolved_uses"]
 
@@ -87,7 +88,7 @@ def _used_names(source: str) -> set[str] | None:
     """Names a cell reads, except a bare name passed to ``check``/``hint``; None if the cell
     does not parse."""
     try:
-        tree = ast.parse(runnable_source(source))
+        tree = parse(runnable_source(source))
     except (SyntaxError, ValueError):
         return None
     passed = set()

@@ -31,6 +31,7 @@ from dem_edu.grading.notebook import (
     replace_exercise_source,
     write_notebook,
 )
+from dem_edu.grading.parsing import parse
 from dem_edu.grading.registry import _REGISTERED, load_lesson
 from dem_edu.grading.sandbox import RunOutcome, run_calls
 
@@ -56,7 +57,7 @@ def read_wrong_answer(path: str | os.PathLike) -> WrongAnswer:
     path = Path(path)
     source = path.read_text(encoding="utf-8")
     try:
-        tree = ast.parse(source)
+        tree = parse(source)
     except SyntaxError as exc:
         raise ValueError(f"{path}: not valid Python ({exc.msg}, line {exc.lineno})") from None
     found: dict[str, object] = {}
