@@ -22,8 +22,8 @@ With ``--dem-edu``::
   with :func:`dem_edu.grading.grade_notebook`, the function behind ``dem-edu check``: the same
   sandboxed child, the same hidden package functions, the same time limits (exercises in
   parallel, ``--dem-edu-jobs``; ``--dem-edu-timeout`` replaces each exercise's limit as
-  ``--timeout`` does). No other path runs student code. ``-x`` stops before the next notebook
-  is graded.
+  ``--timeout`` does). No other path runs student code. Under ``-x`` (``--maxfail``) each
+  exercise is graded when its first item runs, so a stop leaves the rest ungraded.
 * **Reporting.** A failing item's text is the check's message in physics terms, then its
   points; pytest's exit status is 0 only when every collected check passed. The summary ends
   with the score (per notebook and in all, hint deductions included) and, where the sandbox
@@ -220,26 +220,30 @@ class NotebookFile(pytest.File):
                 f"{name}: no graded exercises: none of lesson {nb.lesson}'s exercises "
                 f"({', '.join(checks.exercises)}) has a cell here (cell metadata "
                 f"dem_edu.exercise)")
-        self.graded = None
+        self.graded, self.errors, self.done = {}, [], set()
         for ex in checks.exercises.values():
             for row in ex.fail_all(""):
                 yield CheckItem.from_parent(self, name=row.id, exercise=ex.id,
                                             max_points=row.max_points)
 
     def result(self, item: CheckItem):
-        """The row of ``item``: the notebook's selected exercises are graded at the first
-        call (one :func:`grade_notebook`), and each exercise's hint deduction goes with its
-        first item to run."""
-        if self.graded is None:
+        """The row of ``item`` and its exercise's hint deduction (with the exercise's first
+        item to run). The notebook's selected exercises not graded yet are graded together,
+        in parallel (one :func:`grade_notebook`); under ``-x``/``--maxfail`` only the item's
+        own exercise, so a stop leaves the rest ungraded."""
+        if item.exercise not in self.done:
             from dem_edu.grading.grader import grade_notebook
 
             plugin = self.config.pluginmanager.get_plugin(_PLUGIN)
-            only = list(dict.fromkeys(i.exercise for i in self.session.items
-                                      if isinstance(i, CheckItem) and i.parent is self))
+            selected = dict.fromkeys(i.exercise for i in self.session.items
+                                     if isinstance(i, CheckItem) and i.parent is self)
+            only = [item.exercise] if self.config.option.maxfail else \
+                [ex for ex in selected if ex not in self.done]
             result = grade_notebook(self.path, only=only, timeout=plugin.timeout,
                                     jobs=plugin.jobs)
-            self.graded = {r.id: r for r in result.checks}
-            self.errors = result.grader_errors
+            self.graded.update((r.id, r) for r in result.checks)
+            self.errors.extend(result.grader_errors)
+            self.done.update(only)
         hints = self.graded.pop(f"{item.exercise}/hints", None)
         return self.graded.get(item.name), hints
 

@@ -276,3 +276,28 @@ def test_hints_shown_cost_their_points_in_the_score_and_the_report(tmp_path):
     total = load_lesson(LESSON).max_score
     assert f"hinted.ipynb: {total - 1:g}/{total:g} points" in done.stdout
     assert f"dem-edu score: {total - 1:g}/{total:g} points" in done.stdout
+
+
+@pytest.mark.parametrize("stop", [False, True])
+def test_under_x_the_exercises_after_the_first_failure_are_not_graded(tmp_path, stop):
+    """Every exercise cell of a released notebook leaves a marker file when it runs (without the
+    sandbox, which would keep the file inside it). Without -x all of them are graded; with -x
+    only the first, which fails."""
+    nb = read_notebook(NOTEBOOK)
+    marks = tmp_path / "marks"
+    marks.mkdir()
+    data = json.loads(json.dumps(nb.data))
+    exercises = list(load_lesson(LESSON).exercises)
+    for exercise in exercises:
+        cell = data["cells"][nb.find_exercise(exercise).index]
+        cell["source"] = [f"open({str(marks / exercise)!r}, 'w').close()\n",
+                          f"def {exercise.split('.', 1)[1]}(*args, **kwargs):\n",
+                          "    raise NotImplementedError('not solved yet')\n"]
+    folder = tmp_path / "repo"
+    folder.mkdir()
+    write_notebook(data, folder / "released.ipynb")
+    done = _run(folder, ["pytest", "--dem-edu", "-q", *(["-x"] if stop else [])],
+                DEM_EDU_SANDBOX="off")
+    assert done.returncode == 1, done.stdout + done.stderr
+    graded = sorted(p.name for p in marks.iterdir())
+    assert graded == (exercises[:1] if stop else sorted(exercises)), graded
