@@ -143,8 +143,9 @@ class _Grading:
         notebook = report.nodeid.split("::", 1)[0]
         tally = self.notebooks.setdefault(notebook, {"points": 0.0, "max_points": 0.0,
                                                      "checks": 0, "passed": 0, "hints": 0.0})
-        tally["points"] += float(props.get("points", 0.0)) + float(props.get("hint_points", 0))
-        tally["hints"] += float(props.get("hint_points", 0.0))
+        hints = float(props.get("hint_points", 0.0))
+        tally["points"] += float(props.get("points", 0.0)) + hints
+        tally["hints"] += hints
         tally["max_points"] += float(props["max_points"])
         tally["checks"] += 1
         tally["passed"] += report.passed
